@@ -27,10 +27,119 @@
 //! iteration, the classic safe rule. A solve may start from a previous solution's active set
 //! (the load sets of one condensation: the LCP's solution is unique, the start only changes
 //! the work).
+//!
+//! Without floating bodies the problem is the standard linear complementarity problem
+//! `w = A z + q`, `z ≥ 0`, `w ≥ 0`, `z·w = 0` with A = C symmetric positive definite, which
+//! [`solve_lcp`] offers on its own for any dense SPD matrix (the same iteration, warm start
+//! included).
 
 use crate::error::FemError;
 use nalgebra::{DMatrix, DVector};
 use std::collections::HashSet;
+
+/// Settings of [`solve_lcp`]; the defaults are those of the contact solve
+/// ([`super::ContactSettings::default`]).
+#[derive(Clone, Copy, Debug)]
+pub struct LcpSettings {
+    /// Maximum active-set iterations.
+    pub max_iterations: usize,
+    /// A free entry of w may be as low as −`tolerance` × max |q_i| (absolute floor 1e-15).
+    pub tolerance: f64,
+}
+
+impl Default for LcpSettings {
+    fn default() -> Self {
+        LcpSettings {
+            max_iterations: 200,
+            tolerance: 1e-9,
+        }
+    }
+}
+
+/// The solution of [`solve_lcp`].
+#[derive(Clone, Debug)]
+pub struct LcpSolution {
+    /// z ≥ 0 (exactly 0 off the active set).
+    pub z: Vec<f64>,
+    /// w = A z + q ≥ 0 up to the tolerance (0 to round-off on the active set).
+    pub w: Vec<f64>,
+    /// The active set: the entries with w = 0 and z free (z may be 0 there too). Pass it as the
+    /// `start` of a nearby problem.
+    pub active: Vec<bool>,
+    /// Active-set iterations used (1 when the start was already the solution's set).
+    pub iterations: usize,
+}
+
+/// Solves the dense linear complementarity problem `w = A z + q`, `z ≥ 0`, `w ≥ 0`, `z·w = 0`
+/// for a symmetric positive definite `A` (n × n) by the active-set iteration of the contact
+/// solve (see the module doc): each iteration solves `A_SS z_S = −q_S` on the active set S by a
+/// dense Cholesky factorization, releases the entries with z < −1e-12 (absolute, in z's units)
+/// and, when none is negative, adds those with w below the tolerance. An SPD `A` is a
+/// P-matrix, so the solution exists and is unique for every q (Cottle, Pang & Stone, *The
+/// Linear Complementarity Problem*, 1992, ch. 3). The contact problem is the case A = C
+/// (compliance, m/N), q = g_f (free gaps, m), z = λ (forces, N), w = g (gaps), and the
+/// iteration's messages speak of contacts.
+///
+/// `start`: the active set of a previous solution (e.g. of a nearby `q`), ignored unless it has
+/// n entries; without it the iteration starts from the entries with q < 0. The start changes
+/// only the work, not the solution.
+///
+/// Errors: `A` not square, `q` of another length, a non-finite entry, `A` not symmetric (to
+/// 1e-12 of its largest entry), an active set whose `A_SS` is not positive definite, or no
+/// convergence in `settings.max_iterations`.
+pub fn solve_lcp(
+    a: &DMatrix<f64>,
+    q: &[f64],
+    settings: LcpSettings,
+    start: Option<&[bool]>,
+) -> Result<LcpSolution, FemError> {
+    let n = q.len();
+    if a.nrows() != n || a.ncols() != n {
+        return Err(FemError::Input(format!(
+            "LCP: A is {} × {} and q has {n} entries: expected A of {n} × {n}",
+            a.nrows(),
+            a.ncols()
+        )));
+    }
+    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+        return Err(FemError::Input(format!(
+            "LCP: q[{i}] = {}: expected a finite number",
+            q[i]
+        )));
+    }
+    let amax = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for i in 0..n {
+        for j in 0..n {
+            if !a[(i, j)].is_finite() {
+                return Err(FemError::Input(format!(
+                    "LCP: A[({i}, {j})] = {}: expected a finite number",
+                    a[(i, j)]
+                )));
+            }
+            if j > i && (a[(i, j)] - a[(j, i)]).abs() > 1e-12 * amax {
+                return Err(FemError::Input(format!(
+                    "LCP: A[({i}, {j})] = {:e} but A[({j}, {i})] = {:e}: expected a symmetric A",
+                    a[(i, j)],
+                    a[(j, i)]
+                )));
+            }
+        }
+    }
+    let gm = DMatrix::<f64>::zeros(n, 0);
+    let s = Lcp {
+        cm: a,
+        gm: &gm,
+        gf: q,
+        columns: &[],
+    }
+    .solve(&[], settings.max_iterations, settings.tolerance, start)?;
+    Ok(LcpSolution {
+        z: s.lambda,
+        w: s.gap,
+        active: s.active,
+        iterations: s.iterations,
+    })
+}
 
 /// Eigenvalues of S below this fraction of the largest are free directions.
 const NULL_EIGENVALUE: f64 = 1e-10;
@@ -48,7 +157,7 @@ pub(super) struct Lcp<'a> {
 }
 
 /// The solution of the iteration.
-pub(super) struct LcpSolution {
+pub(super) struct ActiveSetSolution {
     pub lambda: Vec<f64>,
     pub t: Vec<f64>,
     pub gap: Vec<f64>,
@@ -169,7 +278,7 @@ impl Lcp<'_> {
         max_iterations: usize,
         gap_tolerance: f64,
         start: Option<&[bool]>,
-    ) -> Result<LcpSolution, FemError> {
+    ) -> Result<ActiveSetSolution, FemError> {
         let (gf, nc, nt) = (self.gf, self.gf.len(), self.gm.ncols());
         let scale = gf.iter().fold(0.0f64, |m, g| m.max(g.abs()));
         let tol = (gap_tolerance * scale).max(1e-15);
@@ -238,7 +347,7 @@ impl Lcp<'_> {
             let penetrating: Vec<usize> =
                 (0..nc).filter(|&i| !active[i] && gap[i] < -tol).collect();
             if penetrating.is_empty() {
-                return Ok(LcpSolution {
+                return Ok(ActiveSetSolution {
                     lambda: sol.lambda,
                     t: sol.t,
                     gap,

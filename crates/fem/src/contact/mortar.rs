@@ -35,9 +35,8 @@
 //! Floating bodies are supported: their G is the sum of the row's coefficients on the body's
 //! nodes ([`super::solve_contact_floating`]; tests/contact_floating.rs, non-matching faces).
 
-use super::{
-    line_shape, master_segments, project, require_line, ContactPair, ContactPoint, Segment,
-};
+use super::node_to_segment::{line_shape, master_segments, project, require_line, Segment};
+use super::{ContactPair, ContactPoint};
 use crate::error::FemError;
 use crate::model::Model;
 use std::collections::BTreeMap;

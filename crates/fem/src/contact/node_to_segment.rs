@@ -1,0 +1,192 @@
+//! Node-to-segment kinematics (the default [`super::ContactFormulation::NodeToSegment`]): the
+//! master segments with their outward normals, the projection of a slave node on them, and the
+//! potential contact points of a pair with their B rows (see [`super`]).
+
+use super::{ContactPair, ContactPoint};
+use crate::error::FemError;
+use crate::model::Model;
+use gearfe_msh::ElementType;
+use std::collections::HashMap;
+
+/// Shape functions of a line2/line3 at ξ ∈ [−1, 1] (gmsh order: end, end, middle) and their
+/// derivatives.
+pub(super) fn line_shape(kind: ElementType, xi: f64) -> Option<(Vec<f64>, Vec<f64>)> {
+    match kind {
+        ElementType::Line2 => Some((vec![0.5 * (1.0 - xi), 0.5 * (1.0 + xi)], vec![-0.5, 0.5])),
+        ElementType::Line3 => Some((
+            vec![0.5 * xi * (xi - 1.0), 0.5 * xi * (xi + 1.0), 1.0 - xi * xi],
+            vec![xi - 0.5, xi + 0.5, -2.0 * xi],
+        )),
+        _ => None,
+    }
+}
+
+/// A contact face element must be a line2 or line3 (the error names the element and `what`).
+pub(super) fn require_line(el: &gearfe_msh::Element, what: &str) -> Result<(), FemError> {
+    if line_shape(el.kind, 0.0).is_none() {
+        return Err(FemError::UnsupportedElement {
+            tag: el.tag,
+            kind: el.kind.name(),
+            analysis: what.into(),
+            supported: "line2, line3".into(),
+        });
+    }
+    Ok(())
+}
+
+pub(super) struct Segment {
+    pub(super) nodes: Vec<usize>,
+    pub(super) kind: ElementType,
+    /// +1 when (t_y, −t_x) points out of the master solid, else −1.
+    pub(super) sign: f64,
+}
+
+/// Projects `p` on a segment: (ξ, point, tangent) by Newton on (x(ξ) − p)·x'(ξ) = 0.
+pub(super) fn project(
+    model: &Model,
+    s: &Segment,
+    p: [f64; 3],
+) -> Option<(f64, [f64; 2], [f64; 2])> {
+    let xs: Vec<[f64; 3]> = s.nodes.iter().map(|&n| model.mesh.nodes[n]).collect();
+    let eval = |xi: f64| {
+        let (n, dn) = line_shape(s.kind, xi)?;
+        let (mut x, mut t) = ([0.0; 2], [0.0; 2]);
+        for a in 0..xs.len() {
+            for c in 0..2 {
+                x[c] += n[a] * xs[a][c];
+                t[c] += dn[a] * xs[a][c];
+            }
+        }
+        Some((x, t))
+    };
+    let mut xi = 0.0;
+    for _ in 0..30 {
+        let (x, t) = eval(xi)?;
+        let r = (x[0] - p[0]) * t[0] + (x[1] - p[1]) * t[1];
+        let tt = t[0] * t[0] + t[1] * t[1];
+        if tt <= 0.0 {
+            return None;
+        }
+        let step = r / tt; // Gauss–Newton (exact for straight segments)
+        xi -= step;
+        xi = xi.clamp(-1.5, 1.5);
+        if step.abs() < 1e-13 {
+            break;
+        }
+    }
+    let (x, t) = eval(xi)?;
+    Some((xi, x, t))
+}
+
+/// Master segments of group `name`, each with its outward orientation.
+pub(super) fn master_segments(model: &Model, name: &str) -> Result<Vec<Segment>, FemError> {
+    let g = model.group(name, &[1], "a contact master surface")?;
+    let mut by_node: HashMap<usize, Vec<usize>> = HashMap::new();
+    for (i, &s) in model.solids.iter().enumerate() {
+        for &n in &model.mesh.elements[s].nodes {
+            by_node.entry(n).or_default().push(i);
+        }
+    }
+    let mut out = Vec::new();
+    for &e in &g.elements {
+        let el = &model.mesh.elements[e];
+        require_line(el, "2-D contact")?;
+        let (a, b) = (el.nodes[0], el.nodes[1]);
+        let solid = by_node
+            .get(&a)
+            .and_then(|ea| {
+                ea.iter()
+                    .find(|i| by_node.get(&b).is_some_and(|eb| eb.contains(i)))
+            })
+            .ok_or_else(|| {
+                FemError::Input(format!(
+                    "contact master '{name}': segment {} borders no solid element",
+                    el.tag
+                ))
+            })?;
+        let sn = &model.mesh.elements[model.solids[*solid]].nodes;
+        let mut c = [0.0; 2];
+        for &n in sn {
+            c[0] += model.mesh.nodes[n][0] / sn.len() as f64;
+            c[1] += model.mesh.nodes[n][1] / sn.len() as f64;
+        }
+        let (pa, pb) = (model.mesh.nodes[a], model.mesh.nodes[b]);
+        let t = [pb[0] - pa[0], pb[1] - pa[1]];
+        let m = [0.5 * (pa[0] + pb[0]) - c[0], 0.5 * (pa[1] + pb[1]) - c[1]];
+        let sign = if t[1] * m[0] - t[0] * m[1] >= 0.0 {
+            1.0
+        } else {
+            -1.0
+        };
+        out.push(Segment {
+            nodes: el.nodes.clone(),
+            kind: el.kind,
+            sign,
+        });
+    }
+    Ok(out)
+}
+
+/// The potential contact points of one pair.
+pub(super) fn pair_points(
+    model: &Model,
+    pair: &ContactPair,
+) -> Result<Vec<ContactPoint>, FemError> {
+    let segs = master_segments(model, &pair.master)?;
+    let g = model.group(&pair.slave, &[1], "a contact slave surface")?;
+    let nodes = model.group_nodes(g)?;
+    let w = crate::loads::facet_weights(model, g, &nodes)?;
+    let mut pts = Vec::new();
+    for (i, &s) in nodes.iter().enumerate() {
+        let p = model.mesh.nodes[s];
+        let mut best: Option<(f64, ContactPoint)> = None;
+        for seg in &segs {
+            if seg.nodes.contains(&s) {
+                continue;
+            }
+            let Some((xi, x, t)) = project(model, seg, p) else {
+                continue;
+            };
+            if xi.abs() > 1.0 + 1e-9 {
+                continue;
+            }
+            let lt = (t[0] * t[0] + t[1] * t[1]).sqrt();
+            let n = [seg.sign * t[1] / lt, -seg.sign * t[0] / lt];
+            let g0 = (p[0] - x[0]) * n[0] + (p[1] - x[1]) * n[1];
+            let dist = ((p[0] - x[0]).powi(2) + (p[1] - x[1]).powi(2)).sqrt();
+            if dist > pair.search_distance {
+                continue;
+            }
+            if best.as_ref().is_none_or(|b| dist < b.0) {
+                let (shape, _) = line_shape(seg.kind, xi).expect("checked");
+                best = Some((
+                    dist,
+                    ContactPoint {
+                        node: s,
+                        x: p,
+                        normal: n,
+                        gap0: g0,
+                        gap: g0,
+                        force: 0.0,
+                        active: false,
+                        pressure: w[i] * model.thickness, // area, replaced by p after the solve
+                        row: std::iter::once((s, n))
+                            .chain(
+                                seg.nodes
+                                    .iter()
+                                    .zip(shape)
+                                    .map(|(&m, nm)| (m, [-nm * n[0], -nm * n[1]])),
+                            )
+                            .collect(),
+                        resultant: n,
+                        mortar: false,
+                    },
+                ));
+            }
+        }
+        if let Some((_, c)) = best {
+            pts.push(c);
+        }
+    }
+    Ok(pts)
+}
