@@ -17,6 +17,7 @@
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod assembly;
+pub mod calculix;
 pub mod case;
 pub mod constraints;
 pub mod contact;
