@@ -55,8 +55,9 @@ pub struct Spring {
     /// Multiplier from the parameter to the spring stiffness: `cosⁿβ` for a mesh, the bearing
     /// count for a bearing, 1 for a shaft.
     pub factor: f64,
-    /// Sparse direction vector `(dof, coefficient)`.
-    pub v: Vec<(usize, f64)>,
+    /// Sparse direction vector `v` as `(dof, coefficient)` pairs: the spring stiffness is
+    /// `k · v vᵀ`.
+    pub direction: Vec<(usize, f64)>,
     pub kind: SpringKind,
 }
 
@@ -68,7 +69,7 @@ impl Spring {
 
     /// `v · q` for a global DOF vector `q` (the spring elongation, eqs 21–22 for a mesh).
     pub fn elongation(&self, q: &[f64]) -> f64 {
-        self.v.iter().map(|&(i, c)| c * q[i]).sum()
+        self.direction.iter().map(|&(i, c)| c * q[i]).sum()
     }
 }
 
@@ -144,8 +145,8 @@ impl Model {
         let mut k = Mat::zeros(n, n);
         for s in &self.springs {
             let ks = s.k();
-            for &(i, ci) in &s.v {
-                for &(j, cj) in &s.v {
+            for &(i, ci) in &s.direction {
+                for &(j, cj) in &s.direction {
                     k[(i, j)] += ks * ci * cj;
                 }
             }

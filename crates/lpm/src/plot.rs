@@ -1,5 +1,7 @@
 //! SVG plots of a [`ModalReport`]: mass-weighted mode shapes per DOF, strain-energy distribution,
-//! interference (Campbell) diagram.
+//! interference (Campbell) diagram. Every category axis labels every category, modes are named
+//! by [`ModeOut::label`](crate::report::ModeOut::label), the heat map has a colour bar and every
+//! line its name.
 //!
 //! Shapes are plotted as `sign(q_d)·√(kinetic share_d) = √m_d·q_d` (mass-normalized modes), which
 //! puts metres and radians on one dimensionless axis and keeps Σ bar² = 1.
@@ -12,32 +14,54 @@ use std::path::Path;
 
 type R = Result<(), Box<dyn Error>>;
 
+/// Font size of axis labels in these plots (px).
+const LABEL_PX: u32 = 12;
+
+/// Width of `text` at [`LABEL_PX`] in a sans-serif font, a generous estimate (px).
+pub fn text_width(text: &str) -> u32 {
+    (text.chars().count() as u32 * LABEL_PX * 6).div_ceil(10) + 8
+}
+
+/// The label of a category axis at position `x`: category `i` is centred on `x = i` of the axis
+/// `-0.5..n-0.5`, and between categories the label is empty. Asking plotters for `n + 1` labels
+/// on that axis puts a tick on every integer, so every category is labelled.
+pub fn category_label(labels: &[String], x: f64) -> String {
+    let i = x.round();
+    if (x - i).abs() > 1e-6 || i < 0.0 {
+        return String::new();
+    }
+    labels.get(i as usize).cloned().unwrap_or_default()
+}
+
+/// The heat-map colour of a share in [0, 1]: white (0) to blue (1).
+fn share_colour(v: f64) -> RGBColor {
+    let shade = (255.0 * (1.0 - v.clamp(0.0, 1.0))) as u8;
+    RGBColor(shade, shade, 255)
+}
+
 fn shapes(r: &ModalReport, path: &Path) -> R {
     let n = r.dofs.len();
     let cols = 3;
     let rows = r.modes.len().div_ceil(cols);
-    let root = SVGBackend::new(path, (1200, 260 * rows as u32)).into_drawing_area();
+    let dofs: Vec<String> = r.dofs.iter().map(|d| d.label.clone()).collect();
+    let root = SVGBackend::new(path, (1200, 40 + 260 * rows as u32)).into_drawing_area();
     root.fill(&WHITE)?;
+    let root = root.titled(
+        "mass-weighted mode shapes √m·q (blue: x, y translation; red: θ rotation)",
+        ("sans-serif", 16),
+    )?;
     for (area, m) in root.split_evenly((rows, cols)).iter().zip(&r.modes) {
         let mut chart = ChartBuilder::on(area)
-            .caption(
-                format!("mode {} {:.1} Hz: {}", m.mode, m.frequency_hz, m.name),
-                ("sans-serif", 13),
-            )
+            .caption(m.label(), ("sans-serif", 13))
             .margin(6)
             .x_label_area_size(28)
             .y_label_area_size(34)
-            .build_cartesian_2d(0.0..n as f64, -1.0..1.0)?;
+            .build_cartesian_2d(-0.5..n as f64 - 0.5, -1.0..1.0)?;
         chart
             .configure_mesh()
             .disable_x_mesh()
-            .x_labels(n)
-            .x_label_formatter(&|x| {
-                r.dofs
-                    .get(*x as usize)
-                    .map(|d| d.label.clone())
-                    .unwrap_or_default()
-            })
+            .x_labels(n + 1)
+            .x_label_formatter(&|x| category_label(&dofs, *x))
             .y_desc("√m·q")
             .draw()?;
         chart.draw_series((0..n).map(|d| {
@@ -50,12 +74,40 @@ fn shapes(r: &ModalReport, path: &Path) -> R {
             let v = share.max(0.0).sqrt() * m.shape[d].signum();
             let color = if r.dofs[d].unit == "rad" { RED } else { BLUE };
             Rectangle::new(
-                [(d as f64 + 0.15, 0.0), (d as f64 + 0.85, v)],
+                [(d as f64 - 0.35, 0.0), (d as f64 + 0.35, v)],
                 color.filled(),
             )
         }))?;
     }
     root.present()?;
+    Ok(())
+}
+
+/// A vertical colour bar for [`share_colour`] from 0 (bottom) to 1 (top), titled `desc`.
+fn colour_bar(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, desc: &str) -> R {
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(40)
+        .margin_bottom(70)
+        .margin_right(10)
+        .y_label_area_size(0)
+        .right_y_label_area_size(40)
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(6)
+        .y_label_formatter(&|v| format!("{v:.1}"))
+        .y_desc(desc)
+        .draw()?;
+    let steps = 50;
+    bar.draw_series((0..steps).map(|i| {
+        let (a, b) = (i as f64 / steps as f64, (i + 1) as f64 / steps as f64);
+        Rectangle::new([(0.0, a), (1.0, b)], share_colour(0.5 * (a + b)).filled())
+    }))?;
+    bar.draw_series(std::iter::once(Rectangle::new(
+        [(0.0, 0.0), (1.0, 1.0)],
+        BLACK.stroke_width(1),
+    )))?;
     Ok(())
 }
 
@@ -65,48 +117,55 @@ fn energy(r: &ModalReport, path: &Path) -> R {
         .first()
         .map(|m| m.energy_share.strain.keys().cloned().collect())
         .unwrap_or_default();
-    let (ns, nm) = (springs.len().max(1), r.modes.len());
-    let root =
-        SVGBackend::new(path, (160 + 70 * ns as u32, 120 + 40 * nm as u32)).into_drawing_area();
+    let modes: Vec<String> = r.modes.iter().map(|m| m.label()).collect();
+    let (ns, nm) = (springs.len().max(1), r.modes.len().max(1));
+    let col_w = springs
+        .iter()
+        .map(|s| text_width(s))
+        .max()
+        .unwrap_or(0)
+        .max(70);
+    let y_area = modes
+        .iter()
+        .map(|m| text_width(m))
+        .max()
+        .unwrap_or(0)
+        .max(90);
+    let bar_w = 110;
+    let width = y_area + 40 + col_w * ns as u32 + bar_w;
+    let root = SVGBackend::new(path, (width, 140 + 40 * nm as u32)).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
+    let (map, bar) = root.split_horizontally(width - bar_w);
+    let mut chart = ChartBuilder::on(&map)
         .caption(
-            "strain-energy share per mode (darker = larger)",
+            "strain-energy share per mode and spring",
             ("sans-serif", 16),
         )
         .margin(10)
-        .x_label_area_size(60)
-        .y_label_area_size(90)
-        .build_cartesian_2d(0.0..ns as f64, 0.0..nm as f64)?;
+        .x_label_area_size(50)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(-0.5..ns as f64 - 0.5, -0.5..nm as f64 - 0.5)?;
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_labels(ns)
-        .y_labels(nm)
-        .x_label_formatter(&|x| springs.get(*x as usize).cloned().unwrap_or_default())
-        .y_label_formatter(&|y| {
-            r.modes
-                .get(*y as usize)
-                .map(|m| format!("{} {:.0} Hz", m.mode, m.frequency_hz))
-                .unwrap_or_default()
-        })
+        .x_labels(ns + 1)
+        .y_labels(nm + 1)
+        .label_style(("sans-serif", LABEL_PX))
+        .x_label_formatter(&|x| category_label(&springs, *x))
+        .y_label_formatter(&|y| category_label(&modes, *y))
+        .x_desc("spring")
         .draw()?;
     for (i, m) in r.modes.iter().enumerate() {
         chart.draw_series(springs.iter().enumerate().map(|(j, s)| {
-            let v = m
-                .energy_share
-                .strain
-                .get(s)
-                .copied()
-                .unwrap_or(0.0)
-                .clamp(0.0, 1.0);
-            let shade = (255.0 * (1.0 - v)) as u8;
+            let v = m.energy_share.strain.get(s).copied().unwrap_or(0.0);
+            let (x, y) = (j as f64, i as f64);
             Rectangle::new(
-                [(j as f64, i as f64), (j as f64 + 1.0, i as f64 + 1.0)],
-                RGBColor(shade, shade, 255).filled(),
+                [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
+                share_colour(v).filled(),
             )
         }))?;
     }
+    colour_bar(&bar, "strain-energy share")?;
     root.present()?;
     Ok(())
 }
@@ -122,7 +181,8 @@ fn campbell(r: &ModalReport, path: &Path) -> R {
         .iter()
         .fold(1.0_f64, |a, &b| a.max(b))
         * 1.15;
-    let root = SVGBackend::new(path, (1000, 700)).into_drawing_area();
+    let (w, h) = (1000, 700);
+    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -138,8 +198,40 @@ fn campbell(r: &ModalReport, path: &Path) -> R {
         .x_desc("speed [rpm]")
         .y_desc("frequency [Hz]")
         .draw()?;
-    for &f in c.natural_frequencies_hz.iter().filter(|&&f| f > 0.0) {
+    // Natural frequencies: a grey line each, named at its left end; a name that would overlap
+    // the previous one (closer than one label height) moves to the middle of the line.
+    let px_per_hz = f64::from(h - 100) / fmax;
+    let mut last: Option<(f64, bool)> = None;
+    for (i, &f) in c.natural_frequencies_hz.iter().enumerate() {
+        if f <= 0.0 {
+            continue;
+        }
         chart.draw_series(LineSeries::new([(lo, f), (hi, f)], BLACK.mix(0.4)))?;
+        let name = r
+            .modes
+            .get(i)
+            .map(|m| m.label())
+            .unwrap_or_else(|| format!("mode {} · {f:.0} Hz", i + 1));
+        let shifted = match last {
+            Some((g, s)) if (f - g) * px_per_hz < 14.0 => !s,
+            _ => false,
+        };
+        last = Some((f, shifted));
+        let x = if shifted {
+            lo + 0.5 * (hi - lo)
+        } else {
+            lo + 0.01 * (hi - lo)
+        };
+        chart.draw_series(std::iter::once(Text::new(
+            name,
+            (x, f),
+            ("sans-serif", 11).into_font().color(&BLACK.mix(0.7)).pos(
+                plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Bottom,
+                ),
+            ),
+        )))?;
     }
     for (i, e) in c.excitations.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
@@ -151,11 +243,14 @@ fn campbell(r: &ModalReport, path: &Path) -> R {
             .label(e.name.clone())
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], color));
     }
-    chart.draw_series(
-        c.crossings
-            .iter()
-            .map(|x| Circle::new((x.speed_rpm, x.frequency_hz), 4, RED.filled())),
-    )?;
+    chart
+        .draw_series(
+            c.crossings
+                .iter()
+                .map(|x| Circle::new((x.speed_rpm, x.frequency_hz), 4, RED.filled())),
+        )?
+        .label("crossing of an excitation with a natural frequency")
+        .legend(|(x, y)| Circle::new((x + 8, y), 4, RED.filled()));
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))

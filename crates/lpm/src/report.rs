@@ -33,6 +33,16 @@ pub struct ModeOut {
     pub shape: Vec<f64>,
 }
 
+impl ModeOut {
+    /// The mode as plots and tables name it: `mode 11 · 9294 Hz (stage2 mesh / torsional)`.
+    pub fn label(&self) -> String {
+        format!(
+            "mode {} · {:.0} Hz ({})",
+            self.mode, self.frequency_hz, self.name
+        )
+    }
+}
+
 /// `∂f_i/∂p_j` (Hz per parameter unit) and the dimensionless `∂ln f/∂ln p`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SensitivitiesOut {

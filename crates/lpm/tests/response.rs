@@ -4,10 +4,10 @@
 
 mod common;
 
+use gearfe_lpm::pipeline::response_settings::{Contact, Damping, Discard};
 use gearfe_lpm::response::integrate::{DenseStep, Newmark, State};
-use gearfe_lpm::response::settings::{Contact, Damping, Discard};
 use gearfe_lpm::response::system::{dot, DynSystem, MeshScratch};
-use gearfe_lpm::response::{run_sweep, Rig, SweepRequest};
+use gearfe_lpm::response::{run_sweep, DynamicModel, SweepRequest};
 use gearfe_lpm::stiffness_file::{MeshCurve, MeshStiffness, StiffnessFile};
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
@@ -57,12 +57,12 @@ fn smooth_file(k0: f64, a: f64, n: usize) -> StiffnessFile {
 /// 850 Hz (exact to rounding).
 #[test]
 fn mesh_frequencies_at_3000_rpm() {
-    let rig = Rig::new(&common::paper(), None, None).unwrap();
-    let names = rig.mesh_names();
-    let f = |m: &str| rig.mesh_hz(names.iter().position(|n| n == m).unwrap(), 3000.0);
+    let dm = DynamicModel::new(&common::paper(), None, None).unwrap();
+    let names = dm.mesh_names();
+    let f = |m: &str| dm.mesh_hz(names.iter().position(|n| n == m).unwrap(), 3000.0);
     assert!((f("stage1") - 1700.0).abs() < 1e-9);
     assert!((f("stage2") - 850.0).abs() < 1e-9);
-    assert!((rig.gear_hz(1, 3000.0) - 50.0 * 34.0 / 36.0).abs() < 1e-12);
+    assert!((dm.gear_hz(1, 3000.0) - 50.0 * 34.0 / 36.0).abs() < 1e-12);
 }
 
 /// The static state: the torque shaft carries the requested torque; with the paper's lever arm
@@ -75,10 +75,10 @@ fn static_state_of_the_torque_loop() {
     for shaft in ["shaft2", "shaft1"] {
         let mut p = common::paper();
         p.response.as_mut().unwrap().preload_shaft = shaft.into();
-        let rig = Rig::new(&p, None, None).unwrap();
-        let ex = rig.excitations(0.0).unwrap();
-        let mut sys = rig.system(ex, 3000.0);
-        let st = rig.static_state(&mut sys, 1.0).unwrap();
+        let dm = DynamicModel::new(&p, None, None).unwrap();
+        let ex = dm.excitations(0.0).unwrap();
+        let mut sys = dm.system(ex, 3000.0);
+        let st = dm.static_state(&mut sys, 1.0).unwrap();
         assert!((st.loop_torque_n_m - 1.0).abs() < 1e-12);
         for f in &st.mesh_force_n {
             assert!((f - 1.0 / 0.0444).abs() < 1e-9 * f, "{f}");
@@ -113,8 +113,8 @@ fn static_state_of_the_torque_loop() {
 /// value to 1e-10 relative (rounding random walk over the 1.3e5 steps: measured 1.5e-12).
 #[test]
 fn constant_stiffness_stays_at_the_static_state() {
-    let rig = Rig::new(&common::paper(), None, None).unwrap();
-    let raw = rig.run_case(0.0, 3000.0, 1.0).unwrap();
+    let dm = DynamicModel::new(&common::paper(), None, None).unwrap();
+    let raw = dm.run_case(0.0, 3000.0, 1.0).unwrap();
     let ng = 4;
     for g in 0..ng {
         for (k, tol) in [(0, 1e-8), (1, 1e-8), (2, 1e-6)] {
@@ -135,9 +135,9 @@ fn constant_stiffness_stays_at_the_static_state() {
 }
 
 /// A linear, unloaded copy of the rig with constant stiffness and the given damping.
-fn free_system(rig: &Rig, zero_damping: bool) -> DynSystem {
-    let ex = rig.excitations(0.0).unwrap();
-    let mut sys = rig.system(ex, 3000.0);
+fn free_system(dm: &DynamicModel, zero_damping: bool) -> DynSystem {
+    let ex = dm.excitations(0.0).unwrap();
+    let mut sys = dm.system(ex, 3000.0);
     sys.contact = Contact::Linear;
     if zero_damping {
         sys.damping.iter_mut().for_each(|c| *c = 0.0);
@@ -152,15 +152,15 @@ fn free_system(rig: &Rig, zero_damping: bool) -> DynSystem {
 /// ≈ (ωh)²/12 = 8.2e-5 and damps nothing numerically; tolerances 3e-4 on f and 5e-3 on ζ.
 #[test]
 fn free_decay_reproduces_modal_frequencies_and_damping() {
-    let rig = Rig::new(&common::paper(), None, None).unwrap();
-    let zeta = match rig.settings.damping {
+    let dm = DynamicModel::new(&common::paper(), None, None).unwrap();
+    let zeta = match dm.settings.damping {
         Damping::Modal { ratio } => ratio,
         _ => unreachable!(),
     };
-    let sys = free_system(&rig, false);
+    let sys = free_system(&dm, false);
     for mode in [1usize, 4, 8, 11] {
-        let f = rig.modes.frequencies_hz[mode];
-        let phi = &rig.modes.shapes[mode];
+        let f = dm.modes.frequencies_hz[mode];
+        let phi = &dm.modes.shapes[mode];
         let d = (0..sys.n)
             .max_by(|&a, &b| phi[a].abs().total_cmp(&phi[b].abs()))
             .unwrap();
@@ -213,30 +213,30 @@ fn free_decay_reproduces_modal_frequencies_and_damping() {
 /// quadratic invariant exactly; what is left is rounding).
 #[test]
 fn energy_is_constant_without_damping_and_stiffness_variation() {
-    let rig = Rig::new(&common::paper(), None, None).unwrap();
-    let mut sys = free_system(&rig, true);
-    let st0 = rig.static_state(&mut sys, 1.0).unwrap();
+    let dm = DynamicModel::new(&common::paper(), None, None).unwrap();
+    let mut sys = free_system(&dm, true);
+    let st0 = dm.static_state(&mut sys, 1.0).unwrap();
     let mut w = MeshScratch::default();
     let e_static = sys.energy(&st0.q, &vec![0.0; sys.n], 0.0, &mut w);
     let scale = dot(&st0.q, &st0.q).sqrt();
     let mut q = st0.q.clone();
     for mode in [1usize, 5, 8, 11] {
-        for (qi, p) in q.iter_mut().zip(&rig.modes.shapes[mode]) {
-            *qi += 0.1 * scale * p / dot(&rig.modes.shapes[mode], &rig.modes.shapes[mode]).sqrt();
+        for (qi, p) in q.iter_mut().zip(&dm.modes.shapes[mode]) {
+            *qi += 0.1 * scale * p / dot(&dm.modes.shapes[mode], &dm.modes.shapes[mode]).sqrt();
         }
     }
-    let ex = rig.excitations(0.0).unwrap();
-    let (n_rev, _) = rig.steps_per_revolution(&ex, 3000.0).unwrap();
+    let ex = dm.excitations(0.0).unwrap();
+    let (n_rev, _) = dm.steps_per_revolution(&ex, 3000.0).unwrap();
     let h = 0.02 / n_rev as f64;
     let mut nm = Newmark::new(&sys, h).unwrap();
     let mut st = State::at_rest(&sys, q).unwrap();
-    let e0 = sys.energy(&st.q, &st.v, 0.0, &mut w);
+    let e0 = sys.energy(&st.q, &st.q_dot, 0.0, &mut w);
     let e_dyn = e0 - e_static;
     assert!(e_dyn > 0.0);
     let mut worst = 0.0_f64;
     for _ in 0..20_000 {
         nm.step(&sys, &mut st).unwrap();
-        let e = sys.energy(&st.q, &st.v, st.step as f64 * h, &mut w);
+        let e = sys.energy(&st.q, &st.q_dot, st.step as f64 * h, &mut w);
         worst = worst.max((e - e0).abs());
     }
     assert!(worst < 1e-10 * e_dyn, "energy drift {} of {e_dyn}", worst);
@@ -252,20 +252,20 @@ fn energy_is_constant_without_damping_and_stiffness_variation() {
 fn energy_change_equals_work_of_the_stiffness_variation() {
     let p = common::paper();
     let sf = smooth_file(PAPER_K2, 0.3, 1700);
-    let rig = Rig::new(&p, Some((&sf, "smooth")), None).unwrap();
-    let ex = rig.excitations(0.0).unwrap();
-    let (n_rev, _) = rig.steps_per_revolution(&ex, 3000.0).unwrap();
-    let mut sys = rig.system(ex, 3000.0);
+    let dm = DynamicModel::new(&p, Some((&sf, "smooth")), None).unwrap();
+    let ex = dm.excitations(0.0).unwrap();
+    let (n_rev, _) = dm.steps_per_revolution(&ex, 3000.0).unwrap();
+    let mut sys = dm.system(ex, 3000.0);
     sys.contact = Contact::Linear;
     sys.damping.iter_mut().for_each(|c| *c = 0.0);
-    let st0 = rig.static_state(&mut sys, 1.0).unwrap();
+    let st0 = dm.static_state(&mut sys, 1.0).unwrap();
     let j = 1; // stage 2
     let run = |refine: usize| {
         let h = 0.02 / (refine * n_rev) as f64;
         let mut nm = Newmark::new(&sys, h).unwrap();
         let mut st = State::at_rest(&sys, st0.q.clone()).unwrap();
         let mut w = MeshScratch::default();
-        let e0 = sys.energy(&st.q, &st.v, 0.0, &mut w);
+        let e0 = sys.energy(&st.q, &st.q_dot, 0.0, &mut w);
         let k = |t: f64| sys.meshes[j].k_at(sys.pinion_angle_deg(j, t));
         let (mut w_disc, mut w_trap) = (0.0, 0.0);
         for _ in 0..2 * refine * n_rev {
@@ -277,7 +277,7 @@ fn energy_change_equals_work_of_the_stiffness_variation() {
             w_disc += 0.5 * dk * d0 * d1;
             w_trap += 0.5 * dk * 0.5 * (d0 * d0 + d1 * d1);
         }
-        let de = sys.energy(&st.q, &st.v, st.step as f64 * h, &mut w) - e0;
+        let de = sys.energy(&st.q, &st.q_dot, st.step as f64 * h, &mut w) - e0;
         assert!(w_disc.abs() > 0.0);
         assert!(
             (de - w_disc).abs() < 1e-10 * e0.abs().max(de.abs()),
@@ -305,7 +305,7 @@ fn reduced_step_matches_dense_peer_through_contact_changes() {
     let s = p.response.as_mut().unwrap();
     s.meshes.insert(
         "stage2".into(),
-        gearfe_lpm::response::settings::MeshInput {
+        gearfe_lpm::pipeline::response_settings::MeshInput {
             tip_relief_entry_m: 2e-6,
             tip_relief_exit_m: 2e-6,
             tip_relief_length_deg: 3.0,
@@ -313,11 +313,11 @@ fn reduced_step_matches_dense_peer_through_contact_changes() {
         },
     );
     let sf = common::synthetic_file(PAPER_K2, &depths());
-    let rig = Rig::new(&p, Some((&sf, "synthetic")), None).unwrap();
-    let ex = rig.excitations(0.003).unwrap();
-    let (n_rev, _) = rig.steps_per_revolution(&ex, 3000.0).unwrap();
-    let mut sys = rig.system(ex, 3000.0);
-    let st0 = rig.static_state(&mut sys, 0.2).unwrap();
+    let dm = DynamicModel::new(&p, Some((&sf, "synthetic")), None).unwrap();
+    let ex = dm.excitations(0.003).unwrap();
+    let (n_rev, _) = dm.steps_per_revolution(&ex, 3000.0).unwrap();
+    let mut sys = dm.system(ex, 3000.0);
+    let st0 = dm.static_state(&mut sys, 0.2).unwrap();
     let h = 0.02 / n_rev as f64;
     let mut a = Newmark::new(&sys, h).unwrap();
     let mut b = DenseStep::new(h);
@@ -369,7 +369,7 @@ fn contact_loss_is_reported() {
     let s = p.response.as_mut().unwrap();
     s.meshes.insert(
         "stage2".into(),
-        gearfe_lpm::response::settings::MeshInput {
+        gearfe_lpm::pipeline::response_settings::MeshInput {
             tip_relief_entry_m: 20e-6,
             tip_relief_exit_m: 20e-6,
             tip_relief_length_deg: 21.0,
@@ -379,8 +379,8 @@ fn contact_loss_is_reported() {
     s.discard = Discard::Fixed(5);
     s.record_revolutions = 2;
     let sf = common::synthetic_file(PAPER_K2, &[]);
-    let rig = Rig::new(&p, Some((&sf, "synthetic")), None).unwrap();
-    let raw = rig.run_case(0.0, 3000.0, 0.05).unwrap();
+    let dm = DynamicModel::new(&p, Some((&sf, "synthetic")), None).unwrap();
+    let raw = dm.run_case(0.0, 3000.0, 0.05).unwrap();
     assert!(
         raw.contact_loss_fraction[1] > 0.0,
         "{:?}",
@@ -444,35 +444,35 @@ fn crack_sweep_indicators_trend_with_depth() {
 fn crack_depth_interpolation_and_errors() {
     let p = common::paper();
     let sf = common::synthetic_file(PAPER_K2, &[0.002, 0.004]);
-    let rig = Rig::new(&p, Some((&sf, "synthetic.json")), None).unwrap();
-    let e = rig.excitations(0.003).unwrap();
+    let dm = DynamicModel::new(&p, Some((&sf, "synthetic.json")), None).unwrap();
+    let e = dm.excitations(0.003).unwrap();
     assert!(
         e[1].source.contains("linear interpolation"),
         "{}",
         e[1].source
     );
-    let c2 = rig.excitations(0.002).unwrap()[1].k.clone().unwrap();
-    let c4 = rig.excitations(0.004).unwrap()[1].k.clone().unwrap();
+    let c2 = dm.excitations(0.002).unwrap()[1].k.clone().unwrap();
+    let c4 = dm.excitations(0.004).unwrap()[1].k.clone().unwrap();
     let c3 = e[1].k.clone().unwrap();
     for i in 0..c3.values.len() {
         assert!((c3.values[i] - 0.5 * (c2.values[i] + c4.values[i])).abs() < 1e-6);
     }
-    let e1 = rig.excitations(0.001).unwrap();
+    let e1 = dm.excitations(0.001).unwrap();
     assert!(e1[1].source.contains("healthy"), "{}", e1[1].source);
-    let err = rig.excitations(0.005).unwrap_err().to_string();
+    let err = dm.excitations(0.005).unwrap_err().to_string();
     assert!(
         err.contains("beyond the deepest") && err.contains("synthetic.json"),
         "{err}"
     );
     let none = common::synthetic_file(PAPER_K2, &[]);
-    let rig2 = Rig::new(&p, Some((&none, "h.json")), None).unwrap();
-    let err = rig2.excitations(0.001).unwrap_err().to_string();
+    let dm2 = DynamicModel::new(&p, Some((&none, "h.json")), None).unwrap();
+    let err = dm2.excitations(0.001).unwrap_err().to_string();
     assert!(err.contains("no cracked[]"), "{err}");
-    let rig3 = Rig::new(&p, None, None).unwrap();
-    assert!(rig3.excitations(0.001).is_err());
+    let dm3 = DynamicModel::new(&p, None, None).unwrap();
+    assert!(dm3.excitations(0.001).is_err());
     // Stage 1 has no curve: constant, and said so.
     assert!(e[0].source.starts_with("constant"));
-    assert!(rig
+    assert!(dm
         .notes
         .iter()
         .any(|n| n.contains("stage1") && n.contains("constant")));
@@ -506,9 +506,9 @@ fn output_is_independent_of_the_thread_count() {
 fn damage_shifts_the_mesh_mode() {
     let p = common::paper();
     let sf = common::synthetic_file(PAPER_K2, &depths());
-    let rig = Rig::new(&p, Some((&sf, "synthetic")), None).unwrap();
-    let raw = rig.run_case(0.0, 3000.0, 1.0).unwrap();
-    let dm = gearfe_lpm::response::damage::damage_modal(&rig, &[0.0, 0.002, 0.004], &raw)
+    let dm = DynamicModel::new(&p, Some((&sf, "synthetic")), None).unwrap();
+    let raw = dm.run_case(0.0, 3000.0, 1.0).unwrap();
+    let dm = gearfe_lpm::response::damage::damage_modal(&dm, &[0.0, 0.002, 0.004], &raw)
         .unwrap()
         .unwrap();
     assert!(
@@ -595,7 +595,7 @@ fn response_table_errors() {
     // No [response] table: the response says what to add.
     let cut = base.split("[response]").next().unwrap();
     let p = gearfe_lpm::Pipeline::parse(cut, "cut.toml").unwrap();
-    let err = Rig::new(&p, None, None).unwrap_err().to_string();
+    let err = DynamicModel::new(&p, None, None).unwrap_err().to_string();
     assert!(err.contains("[response]"), "{err}");
 }
 

@@ -6,9 +6,10 @@
 //! plots. `--bench` times the integrator instead (single thread, against the plain dense peer)
 //! and the crack sweep in parallel.
 
+use gearfe_lpm::response::files::write_outputs;
 use gearfe_lpm::response::integrate::{DenseStep, Newmark, State};
-use gearfe_lpm::response::report::{case_name, write_outputs};
-use gearfe_lpm::response::{run_sweep, Rig, SweepRequest};
+use gearfe_lpm::response::report::case_name;
+use gearfe_lpm::response::{run_sweep, DynamicModel, SweepRequest};
 use gearfe_lpm::stiffness_file::StiffnessFile;
 use gearfe_lpm::Pipeline;
 use std::path::PathBuf;
@@ -183,7 +184,7 @@ fn bench(
     seconds: f64,
 ) -> Result<(), String> {
     let e = |x: gearfe_lpm::LpmError| x.to_string();
-    let rig = Rig::new(p, sf, req.cracked_mesh.as_deref()).map_err(e)?;
+    let rig = DynamicModel::new(p, sf, req.cracked_mesh.as_deref()).map_err(e)?;
     let s = &rig.settings;
     let depths = rig.depths(req);
     let deepest = depths.iter().copied().fold(0.0, f64::max);

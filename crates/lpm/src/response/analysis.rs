@@ -13,10 +13,10 @@
 //! gear of the mesh (i = 1…`sidebands`); gears on one shaft share a rate and are named by the
 //! shaft.
 
-use super::settings::{signal_catalogue, OperatingSweep};
-use super::{CaseRaw, Rig};
+use super::{CaseRaw, DynamicModel};
 use crate::error::LpmError;
 use crate::indicators as ind;
+use crate::pipeline::response_settings::{signal_catalogue, OperatingSweep};
 use crate::spectrum::{amplitude_spectrum, top_peaks, Line, Peak};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -95,9 +95,9 @@ pub fn noise(seed: u64, k: usize, len: usize) -> Vec<f64> {
 }
 
 /// Labelled lines at input speed `speed_rpm` (module docs).
-pub fn lines(rig: &Rig, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
-    let s = &rig.settings;
-    let p = &rig.pipeline;
+pub fn lines(dm: &DynamicModel, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
+    let s = &dm.settings;
+    let p = &dm.pipeline;
     // Shaft group name of each gear.
     let mut group: Vec<String> = p.gears.iter().map(|g| g.name.clone()).collect();
     for sh in &p.shafts {
@@ -116,7 +116,7 @@ pub fn lines(rig: &Rig, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
             continue;
         }
         seen.push(name.clone());
-        let f = rig.gear_hz(g, speed_rpm);
+        let f = dm.gear_hz(g, speed_rpm);
         for k in 1..=3 {
             out.push(Line {
                 frequency_hz: k as f64 * f,
@@ -124,12 +124,12 @@ pub fn lines(rig: &Rig, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
             });
         }
     }
-    for (j, name) in rig.mesh_names().iter().enumerate() {
-        let fm = rig.mesh_hz(j, speed_rpm);
-        let (a, b) = rig.mesh_gears(j);
-        let mut rates: Vec<(String, f64)> = vec![(group[a].clone(), rig.gear_hz(a, speed_rpm))];
+    for (j, name) in dm.mesh_names().iter().enumerate() {
+        let fm = dm.mesh_hz(j, speed_rpm);
+        let (a, b) = dm.mesh_gears(j);
+        let mut rates: Vec<(String, f64)> = vec![(group[a].clone(), dm.gear_hz(a, speed_rpm))];
         if group[b] != group[a] {
-            rates.push((group[b].clone(), rig.gear_hz(b, speed_rpm)));
+            rates.push((group[b].clone(), dm.gear_hz(b, speed_rpm)));
         }
         let in_band = (band_hz / fm).floor().max(s.mesh_harmonics as f64) as u32;
         for h in 1..=in_band {
@@ -162,12 +162,12 @@ pub fn lines(rig: &Rig, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
 }
 
 /// The band reported (Hz).
-pub fn band_max_hz(rig: &Rig, speed_rpm: f64, fs_hz: f64) -> f64 {
-    let gmf = (0..rig.mesh_names().len())
-        .map(|j| rig.mesh_hz(j, speed_rpm))
+pub fn band_max_hz(dm: &DynamicModel, speed_rpm: f64, fs_hz: f64) -> f64 {
+    let gmf = (0..dm.mesh_names().len())
+        .map(|j| dm.mesh_hz(j, speed_rpm))
         .fold(0.0, f64::max);
-    let fnat = rig.modes.frequencies_hz.iter().copied().fold(0.0, f64::max);
-    rig.settings
+    let fnat = dm.modes.frequencies_hz.iter().copied().fold(0.0, f64::max);
+    dm.settings
         .band_max_hz
         .unwrap_or((5.0 * gmf).max(1.1 * fnat))
         .min(0.5 * fs_hz)
@@ -175,15 +175,15 @@ pub fn band_max_hz(rig: &Rig, speed_rpm: f64, fs_hz: f64) -> f64 {
 
 /// Analyse a series of cases of one operating point (index 0 must be the healthy case: it sets
 /// the noise level; the order is the NA4 history).
-pub fn analyse_series(rig: &Rig, raws: &[CaseRaw]) -> Vec<CaseAnalysis> {
-    let cat = signal_catalogue(&rig.gear_names(), &rig.mesh_names());
+pub fn analyse_series(dm: &DynamicModel, raws: &[CaseRaw]) -> Vec<CaseAnalysis> {
+    let cat = signal_catalogue(&dm.gear_names(), &dm.mesh_names());
     let healthy_rms: Vec<f64> = raws
         .first()
         .map(|r| r.signals.iter().map(|x| ind::rms(x)).collect())
         .unwrap_or_default();
     let mut out: Vec<CaseAnalysis> = raws
         .par_iter()
-        .map(|raw| analyse_case(rig, raw, &cat, &healthy_rms))
+        .map(|raw| analyse_case(dm, raw, &cat, &healthy_rms))
         .collect();
     // NA4 with the series as run history.
     let nsig = cat.len();
@@ -206,31 +206,31 @@ pub fn analyse_series(rig: &Rig, raws: &[CaseRaw]) -> Vec<CaseAnalysis> {
 }
 
 fn analyse_case(
-    rig: &Rig,
+    dm: &DynamicModel,
     raw: &CaseRaw,
     cat: &[(String, &'static str)],
     healthy_rms: &[f64],
 ) -> CaseAnalysis {
-    let s = &rig.settings;
+    let s = &dm.settings;
     let n_rev = raw.steps_per_revolution;
     let fs = n_rev as f64 * raw.speed_rpm / 60.0;
-    let band = band_max_hz(rig, raw.speed_rpm, fs);
-    let lines = lines(rig, raw.speed_rpm, band);
-    let cj = rig.cracked;
-    let (tsa_gear, _) = rig.mesh_gears(cj);
-    let rt = rig.ratios[tsa_gear];
+    let band = band_max_hz(dm, raw.speed_rpm, fs);
+    let lines = lines(dm, raw.speed_rpm, band);
+    let cj = dm.cracked;
+    let (tsa_gear, _) = dm.mesh_gears(cj);
+    let rt = dm.ratios[tsa_gear];
     let spr = n_rev as f64 / rt;
     let n_out = spr.round().max(1.0) as usize;
     let turns = rt * raw.discarded_revolutions as f64;
     let start = ((1.0 - turns.fract()) % 1.0) * spr;
-    let mesh_orders: Vec<usize> = (0..rig.mesh_names().len())
+    let mesh_orders: Vec<usize> = (0..dm.mesh_names().len())
         .filter_map(|j| {
-            let o = rig.mesh_order(j) / rt;
+            let o = dm.mesh_order(j) / rt;
             ((o - o.round()).abs() < 1e-9 && o.round() >= 1.0).then(|| o.round() as usize)
         })
         .collect();
-    let f_mesh = rig.mesh_hz(cj, raw.speed_rpm);
-    let f_shaft = rig.gear_hz(tsa_gear, raw.speed_rpm);
+    let f_mesh = dm.mesh_hz(cj, raw.speed_rpm);
+    let f_shaft = dm.gear_hz(tsa_gear, raw.speed_rpm);
     let mut tsa_revs = 0;
     let signals = cat
         .iter()
@@ -326,11 +326,11 @@ pub struct MonitorOut {
 /// torque, each point healthy and with the crack `sweep.crack_depth_m` (default: the deepest of
 /// `depths`, none if that is 0).
 pub fn operating_sweep(
-    rig: &Rig,
+    dm: &DynamicModel,
     sw: &OperatingSweep,
     depths: &[f64],
 ) -> Result<Vec<OperatingPoint>, LpmError> {
-    let s = &rig.settings;
+    let s = &dm.settings;
     let crack = sw
         .crack_depth_m
         .unwrap_or_else(|| depths.iter().copied().fold(0.0, f64::max));
@@ -346,18 +346,18 @@ pub fn operating_sweep(
         .map(|&(t, n)| {
             case_depths
                 .iter()
-                .map(|&d| rig.run_case(d, n, t))
+                .map(|&d| dm.run_case(d, n, t))
                 .collect::<Result<Vec<_>, _>>()
         })
         .collect::<Result<_, _>>()?;
-    let monitors = super::report::monitor_signals(rig);
-    let cat = signal_catalogue(&rig.gear_names(), &rig.mesh_names());
-    let names = rig.mesh_names();
+    let monitors = dm.monitor_signals();
+    let cat = signal_catalogue(&dm.gear_names(), &dm.mesh_names());
+    let names = dm.mesh_names();
     let mut out = Vec::new();
     for ((t, n), raws) in points.iter().zip(&runs) {
-        let an = analyse_series(rig, raws);
+        let an = analyse_series(dm, raws);
         for (raw, a) in raws.iter().zip(&an) {
-            let f_mesh = rig.mesh_hz(rig.cracked, *n);
+            let f_mesh = dm.mesh_hz(dm.cracked, *n);
             let monitor = monitors
                 .iter()
                 .filter_map(|m| cat.iter().position(|(c, _)| c == m))
@@ -381,7 +381,7 @@ pub fn operating_sweep(
                 mesh_frequency_hz: names
                     .iter()
                     .enumerate()
-                    .map(|(j, m)| (m.clone(), rig.mesh_hz(j, *n)))
+                    .map(|(j, m)| (m.clone(), dm.mesh_hz(j, *n)))
                     .collect(),
                 static_mesh_force_n: names
                     .iter()

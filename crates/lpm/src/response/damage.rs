@@ -14,7 +14,7 @@
 //!   of the cracked mesh ([`crate::sensitivity`]); only modes with a large strain-energy share in
 //!   that mesh have a large S. The predicted shift is reported next to the computed one.
 
-use super::{CaseRaw, Rig};
+use super::{CaseRaw, DynamicModel};
 use crate::energy::{energy_shares, mode_name};
 use crate::error::LpmError;
 use crate::modal::solve_model;
@@ -66,20 +66,20 @@ pub struct DamageModal {
 /// The analysis for `depths` (the healthy case `healthy` gives the record length). `None` if
 /// the cracked mesh has no stiffness curve.
 pub fn damage_modal(
-    rig: &Rig,
+    dm: &DynamicModel,
     depths: &[f64],
     healthy: &CaseRaw,
 ) -> Result<Option<DamageModal>, LpmError> {
-    let j = rig.cracked;
-    let name = rig.mesh_names()[j].clone();
-    let ex0 = rig.excitations(0.0)?;
+    let j = dm.cracked;
+    let name = dm.mesh_names()[j].clone();
+    let ex0 = dm.excitations(0.0)?;
     let Some(kh) = ex0[j].k.clone() else {
         return Ok(None);
     };
     let comp = ex0[j].compliance;
     let series = |k: f64| 1.0 / (1.0 / k + comp);
     let deepest = depths.iter().copied().fold(0.0, f64::max);
-    let Some(pairs) = rig_pairs(rig, j) else {
+    let Some(pairs) = healthy_pairs_in_contact(dm, j) else {
         return Ok(None);
     };
     let single: Vec<usize> = (0..pairs.len()).filter(|&i| pairs[i] == 1).collect();
@@ -89,7 +89,7 @@ pub fn damage_modal(
         single
     };
     let (idx, rule) = if deepest > 0.0 {
-        let kc = rig.excitations(deepest)?[j]
+        let kc = dm.excitations(deepest)?[j]
             .k
             .clone()
             .expect("cracked curve");
@@ -114,24 +114,24 @@ pub fn damage_modal(
     };
     let theta = kh.angles_deg[idx];
     let modal_at = |k_param: f64| -> Result<Vec<f64>, LpmError> {
-        let mut m = rig.model.clone();
+        let mut m = dm.model.clone();
         m.set_param(&name, k_param);
-        Ok(solve_model(&m, rig.pipeline.options.zero_tol_rel)?.frequencies_hz)
+        Ok(solve_model(&m, dm.pipeline.options.zero_tol_rel)?.frequencies_hz)
     };
     // Healthy references.
     let entry_mean = |d: f64| -> Result<(f64, f64), LpmError> {
-        let e = rig.excitations(d)?;
+        let e = dm.excitations(d)?;
         let c = e[j].k.as_ref().expect("curve");
-        let mean = mean_of(rig, j, d)?;
+        let mean = mean_of(dm, j, d)?;
         Ok((series(mean), series(c.values[idx])))
     };
     let (h_mean, h_single) = entry_mean(0.0)?;
     let f_h_mean = modal_at(h_mean)?;
     let f_h_single = modal_at(h_single)?;
     // Sensitivities of the healthy mean model.
-    let mut mh = rig.model.clone();
+    let mut mh = dm.model.clone();
     mh.set_param(&name, h_mean);
-    let modes_h = solve_model(&mh, rig.pipeline.options.zero_tol_rel)?;
+    let modes_h = solve_model(&mh, dm.pipeline.options.zero_tol_rel)?;
     let sens = frequency_sensitivities(&mh, &modes_h);
     let pi = mh
         .param_names()
@@ -173,7 +173,7 @@ pub fn damage_modal(
             frequencies_single_contact_hz: fs,
         });
     }
-    let resolution = healthy.speed_rpm / 60.0 / rig.settings.record_revolutions as f64;
+    let resolution = healthy.speed_rpm / 60.0 / dm.settings.record_revolutions as f64;
     let last = out.last().expect("depth 0 at least");
     let vis = |v: &[f64]| -> Vec<usize> {
         v.iter()
@@ -194,8 +194,8 @@ pub fn damage_modal(
     }))
 }
 
-fn rig_pairs(rig: &Rig, j: usize) -> Option<Vec<u32>> {
-    rig.meshes[j]
+fn healthy_pairs_in_contact(dm: &DynamicModel, j: usize) -> Option<Vec<u32>> {
+    dm.meshes[j]
         .entry
         .as_ref()
         .and_then(|e| e.curve.as_ref())
@@ -203,10 +203,10 @@ fn rig_pairs(rig: &Rig, j: usize) -> Option<Vec<u32>> {
 }
 
 /// The file's mean of the (possibly interpolated) curve at depth d.
-fn mean_of(rig: &Rig, j: usize, d: f64) -> Result<f64, LpmError> {
-    let m = &rig.meshes[j];
+fn mean_of(dm: &DynamicModel, j: usize, d: f64) -> Result<f64, LpmError> {
+    let m = &dm.meshes[j];
     let e = m.entry.as_ref().expect("entry with curve");
-    let file = rig.stiffness_file.clone().unwrap_or_default();
+    let file = dm.stiffness_file.clone().unwrap_or_default();
     Ok(
         super::mesh_excitation::curve_for_depth(&m.name, e, d, &file)?
             .expect("curve")

@@ -25,9 +25,12 @@ const BETA: f64 = 0.25;
 /// The dynamic state at step `step` (time `step·h`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
+    /// Generalized displacements q (m for x, y; rad for θ).
     pub q: Vec<f64>,
-    pub v: Vec<f64>,
-    pub a: Vec<f64>,
+    /// Velocities q̇.
+    pub q_dot: Vec<f64>,
+    /// Accelerations q̈.
+    pub q_ddot: Vec<f64>,
     pub step: u64,
     /// Mesh deflections `Δ_j` and forces `F_j` at this state.
     pub delta: Vec<f64>,
@@ -49,8 +52,8 @@ impl State {
             .map(|j| sys.mesh_force(j, delta[j], 0.0, &mut w).0)
             .collect();
         Ok(State {
-            v: vec![0.0; sys.n],
-            a: rhs,
+            q_dot: vec![0.0; sys.n],
+            q_ddot: rhs,
             q,
             step: 0,
             delta,
@@ -162,7 +165,7 @@ impl Newmark {
         matvec(&ainv, &sys.f_pre, &mut yf);
         let m = sys.meshes.len();
         let w: Vec<Vec<f64>> = sys
-            .v
+            .mesh_directions
             .iter()
             .map(|v| {
                 let mut o = vec![0.0; n];
@@ -173,7 +176,7 @@ impl Newmark {
         let mut g = vec![0.0; m * m];
         for i in 0..m {
             for j in 0..m {
-                g[i * m + j] = dot(&sys.v[i], &w[j]);
+                g[i * m + j] = dot(&sys.mesh_directions[i], &w[j]);
             }
         }
         Ok(Newmark {
@@ -200,15 +203,17 @@ impl Newmark {
         let t1 = (st.step + 1) as f64 * self.h;
         // y = A⁻¹ r.
         matvec(&self.yq, &st.q, &mut self.y);
-        matvec(&self.yv, &st.v, &mut self.tmp);
+        matvec(&self.yv, &st.q_dot, &mut self.tmp);
         for i in 0..n {
             self.y[i] += self.tmp[i] + self.yf[i];
         }
-        matvec(&self.ya, &st.a, &mut self.tmp);
+        matvec(&self.ya, &st.q_ddot, &mut self.tmp);
         for i in 0..n {
             self.y[i] += self.tmp[i];
         }
-        let d: Vec<f64> = (0..m).map(|j| dot(&sys.v[j], &self.y)).collect();
+        let d: Vec<f64> = (0..m)
+            .map(|j| dot(&sys.mesh_directions[j], &self.y))
+            .collect();
         let mut delta = st.delta.clone();
         let force = self.solve_reduced(sys, &d, &mut delta, t1)?;
         let c = self.c;
@@ -217,9 +222,9 @@ impl Newmark {
             for (wj, fj) in self.w.iter().zip(&force) {
                 q -= wj[i] * fj;
             }
-            let a_new = c.a0 * (q - st.q[i]) - c.a2 * st.v[i] - c.a3 * st.a[i];
-            st.v[i] += self.h * ((1.0 - GAMMA) * st.a[i] + GAMMA * a_new);
-            st.a[i] = a_new;
+            let a_new = c.a0 * (q - st.q[i]) - c.a2 * st.q_dot[i] - c.a3 * st.q_ddot[i];
+            st.q_dot[i] += self.h * ((1.0 - GAMMA) * st.q_ddot[i] + GAMMA * a_new);
+            st.q_ddot[i] = a_new;
             st.q[i] = q;
         }
         st.delta = delta;
@@ -333,14 +338,14 @@ impl DenseStep {
         let mut rhs = sys.f_pre.clone();
         let mut tmp = vec![0.0; n];
         let x: Vec<f64> = (0..n)
-            .map(|i| c.a0 * st.q[i] + c.a2 * st.v[i] + c.a3 * st.a[i])
+            .map(|i| c.a0 * st.q[i] + c.a2 * st.q_dot[i] + c.a3 * st.q_ddot[i])
             .collect();
         matvec(&sys.mass, &x, &mut tmp);
         for i in 0..n {
             rhs[i] += tmp[i];
         }
         let x: Vec<f64> = (0..n)
-            .map(|i| c.a1 * st.q[i] + c.a4 * st.v[i] + c.a5 * st.a[i])
+            .map(|i| c.a1 * st.q[i] + c.a4 * st.q_dot[i] + c.a5 * st.q_ddot[i])
             .collect();
         matvec(&sys.damping, &x, &mut tmp);
         for i in 0..n {
@@ -354,11 +359,12 @@ impl DenseStep {
             let mut r = vec![0.0; n];
             matvec(&a, &q, &mut r);
             for j in 0..sys.meshes.len() {
-                let (f, df) = sys.mesh_force(j, dot(&sys.v[j], &q), t1, &mut self.scratch);
+                let (f, df) =
+                    sys.mesh_force(j, dot(&sys.mesh_directions[j], &q), t1, &mut self.scratch);
                 for p in 0..n {
-                    r[p] += f * sys.v[j][p];
+                    r[p] += f * sys.mesh_directions[j][p];
                     for s in 0..n {
-                        a[p * n + s] += df * sys.v[j][p] * sys.v[j][s];
+                        a[p * n + s] += df * sys.mesh_directions[j][p] * sys.mesh_directions[j][s];
                     }
                 }
             }
@@ -388,9 +394,9 @@ impl DenseStep {
             )));
         }
         for (i, qi) in q.iter().enumerate() {
-            let a_new = c.a0 * (qi - st.q[i]) - c.a2 * st.v[i] - c.a3 * st.a[i];
-            st.v[i] += self.h * ((1.0 - GAMMA) * st.a[i] + GAMMA * a_new);
-            st.a[i] = a_new;
+            let a_new = c.a0 * (qi - st.q[i]) - c.a2 * st.q_dot[i] - c.a3 * st.q_ddot[i];
+            st.q_dot[i] += self.h * ((1.0 - GAMMA) * st.q_ddot[i] + GAMMA * a_new);
+            st.q_ddot[i] = a_new;
         }
         st.q = q;
         st.delta = sys.deflections(&st.q);

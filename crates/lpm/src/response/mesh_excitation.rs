@@ -25,8 +25,8 @@
 //!   its entry and `d_out` before its exit has `g = C_in·max(0, 1 − d_in/L) + C_out·max(0, 1 −
 //!   d_out/L)`; a no-load TE table adds the same `te(θ)` to every pair.
 
-use super::settings::MeshInput;
 use crate::error::LpmError;
+use crate::pipeline::response_settings::MeshInput;
 use crate::stiffness_file::MeshStiffness;
 
 /// A periodic function of the pinion angle (period 360°), linear between samples.

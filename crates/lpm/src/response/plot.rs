@@ -1,6 +1,7 @@
 //! SVG plots of a response sweep: healthy against cracked spectra and one revolution of the time
 //! signal (per monitor signal), the mesh-stiffness curves that drove them, and the indicators
-//! against crack depth.
+//! against crack depth. Every line is named in a legend (the case, or the mesh whose harmonics
+//! it marks).
 
 use super::report::{mesh_model_order, ResponseReport};
 use crate::error::LpmError;
@@ -109,11 +110,24 @@ fn spectrum(r: &ResponseReport, k: usize, path: &Path) -> R {
         .x_desc("frequency [Hz]")
         .y_desc(format!("amplitude [{unit}]"))
         .draw()?;
-    for m in r.kinematics.meshes.values() {
-        let mut f = m.mesh_frequency_hz;
-        while f <= band {
-            chart.draw_series(LineSeries::new([(f, lo), (f, amax * 2.0)], BLACK.mix(0.15)))?;
-            f += m.mesh_frequency_hz;
+    // Mesh frequency and its harmonics in the band, a faint colour per mesh, named in the legend.
+    for (i, (name, m)) in r.kinematics.meshes.iter().enumerate() {
+        let col = Palette99::pick(i).mix(0.3);
+        let harmonics: Vec<f64> = (1..)
+            .map(|h| h as f64 * m.mesh_frequency_hz)
+            .take_while(|&f| f <= band)
+            .collect();
+        let mut drawn = None;
+        for &f in &harmonics {
+            drawn = Some(chart.draw_series(LineSeries::new([(f, lo), (f, amax * 2.0)], col))?);
+        }
+        if let Some(series) = drawn {
+            series
+                .label(format!(
+                    "{name} mesh frequency {:.0} Hz and harmonics",
+                    m.mesh_frequency_hz
+                ))
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], col));
         }
     }
     for &c in &sel {

@@ -34,34 +34,40 @@ pub struct StaticState {
     pub mesh_force_n: Vec<f64>,
 }
 
-/// The shaft whose torque is prescribed: direction, stiffness, and whether it is the
-/// pre-twisted shaft itself.
+/// A torsional shaft spring of the model: its dense direction `v = e_θa − e_θb` and stiffness.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShaftSpring {
+    pub direction: Vec<f64>,
+    pub k_n_m_per_rad: f64,
+}
+
+/// The shaft whose torque is prescribed, and whether it is the pre-twisted shaft itself.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TorqueShaft {
-    pub v: Vec<f64>,
-    pub k: f64,
+    pub shaft: ShaftSpring,
     pub is_preload: bool,
 }
 
 impl TorqueShaft {
     /// `|k (v·q − δ₀)|` (δ₀ only for the pre-twisted shaft).
     pub fn torque(&self, q: &[f64], d0: f64) -> f64 {
-        (self.k * (dot(&self.v, q) - if self.is_preload { d0 } else { 0.0 })).abs()
+        let s = &self.shaft;
+        (s.k_n_m_per_rad * (dot(&s.direction, q) - if self.is_preload { d0 } else { 0.0 })).abs()
     }
 }
 
 /// Solve the static state at time `t0` for torque `torque` in shaft `ts`, the pre-twist acting
-/// on the spring whose direction is `vs` and stiffness `ks`. Sets `sys.flank` and `sys.f_pre`.
-#[allow(clippy::too_many_arguments)]
+/// on `preload` (direction `v_s`, stiffness `k_s`); `rigid_mode_shift` is the factor c of the
+/// shifted matrix (module docs). Sets `sys.flank` and `sys.f_pre`.
 pub fn solve_static(
     sys: &mut DynSystem,
-    vs: &[f64],
-    ks: f64,
+    preload: &ShaftSpring,
     ts: &TorqueShaft,
     torque: f64,
     t0: f64,
-    shift: f64,
+    rigid_mode_shift: f64,
 ) -> Result<StaticState, LpmError> {
+    let (vs, ks) = (&preload.direction, preload.k_n_m_per_rad);
     let n = sys.n;
     let vnorm = dot(vs, vs).sqrt();
     for r in &sys.rigid {
@@ -79,7 +85,7 @@ pub fn solve_static(
         super::system::matvec(&sys.mass, r, &mut mr);
         for i in 0..n {
             for j in 0..n {
-                sh[i * n + j] += shift * mr[i] * mr[j];
+                sh[i * n + j] += rigid_mode_shift * mr[i] * mr[j];
             }
         }
     }
@@ -93,7 +99,7 @@ pub fn solve_static(
         let k = m.k_at(sys.pinion_angle_deg(j, t0));
         for r in 0..n {
             for c in 0..n {
-                a[r * n + c] += k * sys.v[j][r] * sys.v[j][c];
+                a[r * n + c] += k * sys.mesh_directions[j][r] * sys.mesh_directions[j][c];
             }
         }
     }
@@ -104,8 +110,9 @@ pub fn solve_static(
         ));
     }
     for (j, m) in sys.meshes.iter().enumerate() {
-        let d = dot(&sys.v[j], &q1);
-        let scale = dot(&q1, &q1).sqrt() * dot(&sys.v[j], &sys.v[j]).sqrt();
+        let d = dot(&sys.mesh_directions[j], &q1);
+        let scale =
+            dot(&q1, &q1).sqrt() * dot(&sys.mesh_directions[j], &sys.mesh_directions[j]).sqrt();
         if d.abs() <= 1e-12 * scale {
             return Err(LpmError::Numeric(format!(
                 "mesh {} carries no load in the static state: it is not in the torque loop of the preload shaft",
@@ -167,7 +174,7 @@ pub fn solve_static(
     let mut comp = Vec::new();
     let mut force = Vec::new();
     for j in 0..sys.meshes.len() {
-        let dj = dot(&sys.v[j], &q);
+        let dj = dot(&sys.mesh_directions[j], &q);
         comp.push(sys.flank[j] * dj);
         force.push(sys.mesh_force(j, dj, t0, &mut w).0.abs());
     }
@@ -208,10 +215,10 @@ fn static_newton(
             *x += sh[i];
         }
         for m in 0..sys.meshes.len() {
-            let (_, df) = sys.mesh_force(m, dot(&sys.v[m], q), t0, w);
+            let (_, df) = sys.mesh_force(m, dot(&sys.mesh_directions[m], q), t0, w);
             for a in 0..n {
                 for b in 0..n {
-                    j[a * n + b] += df * sys.v[m][a] * sys.v[m][b];
+                    j[a * n + b] += df * sys.mesh_directions[m][a] * sys.mesh_directions[m][b];
                 }
             }
         }

@@ -1,16 +1,14 @@
-//! `response.json`, the CSV files and the plots of a response sweep (schema in
-//! `crates/lpm/README.md`). Every key carries its unit; the file holds no timings, so the same
-//! input gives the same bytes whatever the thread count.
+//! The content of `response.json` (schema in `crates/lpm/README.md`), assembled from the
+//! simulated and analysed cases; written by [`super::files`]. Every key carries its unit; the
+//! file holds no timings, so the same input gives the same bytes whatever the thread count.
 
 use super::analysis::{CaseAnalysis, Indicators, OperatingPoint};
 use super::damage::DamageModal;
-use super::settings::{signal_catalogue, Contact, Damping, Discard};
-use super::{CaseRaw, Rig};
-use crate::error::LpmError;
+use super::{CaseRaw, DynamicModel};
+use crate::pipeline::response_settings::{signal_catalogue, Contact, Damping, Discard};
 use crate::spectrum::Peak;
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::path::Path;
 
 /// Schema version of `response.json`.
 pub const SCHEMA_VERSION: u32 = 1;
@@ -180,15 +178,6 @@ pub struct ResponseReport {
     pub dt_s: f64,
 }
 
-/// Monitor signals: the settings' list, else the cracked mesh's pinion `ay` and its `dte`.
-pub fn monitor_signals(rig: &Rig) -> Vec<String> {
-    rig.settings.monitor_signals.clone().unwrap_or_else(|| {
-        let (p, _) = rig.mesh_gears(rig.cracked);
-        let m = &rig.mesh_names()[rig.cracked];
-        vec![format!("{}.ay", rig.gear_names()[p]), format!("{m}.dte")]
-    })
-}
-
 /// Case name: `healthy` or `crack 1.000 mm`.
 pub fn case_name(depth_m: f64) -> String {
     if depth_m == 0.0 {
@@ -237,20 +226,20 @@ fn trend(v: &[Option<f64>]) -> String {
 
 /// Build the report from the simulated and analysed cases.
 pub fn assemble(
-    rig: &Rig,
+    dm: &DynamicModel,
     raws: &[CaseRaw],
     cases: Vec<CaseAnalysis>,
     damage: Option<DamageModal>,
     operating: Option<Vec<OperatingPoint>>,
 ) -> ResponseReport {
-    let s = &rig.settings;
-    let gears = rig.gear_names();
-    let meshes = rig.mesh_names();
+    let s = &dm.settings;
+    let gears = dm.gear_names();
+    let meshes = dm.mesh_names();
     let cat = signal_catalogue(&gears, &meshes);
     let h0 = &raws[0];
     let a0 = &cases[0];
-    let (tsa_gear, _) = rig.mesh_gears(rig.cracked);
-    let mut notes = rig.notes.clone();
+    let (tsa_gear, _) = dm.mesh_gears(dm.cracked);
+    let mut notes = dm.notes.clone();
     notes.push("bearing accelerations: the LPM's bearings tie each gear centre to a rigid housing, so the gear x/y accelerations are the bearing accelerations".into());
     notes.push("the natural frequencies do not depend on speed or torque in this LPM (linear springs from one stiffness load case, no gyroscopic terms); the operating sweep changes the excitation frequencies and the contact state".into());
     if cases
@@ -366,9 +355,9 @@ pub fn assemble(
     let speed = s.speed_rpm;
     ResponseReport {
         schema_version: SCHEMA_VERSION,
-        model: rig.pipeline.options.name.clone(),
-        pipeline: rig.pipeline.file.clone(),
-        stiffness_file: rig.stiffness_file.clone(),
+        model: dm.pipeline.options.name.clone(),
+        pipeline: dm.pipeline.file.clone(),
+        stiffness_file: dm.stiffness_file.clone(),
         settings: SettingsOut {
             input_gear: s.input_gear.clone(),
             speed_rpm: s.speed_rpm,
@@ -391,8 +380,8 @@ pub fn assemble(
             },
             measurement_noise_rel: s.measurement_noise_rel,
             noise_seed: s.noise_seed,
-            cracked_mesh: meshes[rig.cracked].clone(),
-            monitor_signals: monitor_signals(rig),
+            cracked_mesh: meshes[dm.cracked].clone(),
+            monitor_signals: dm.monitor_signals(),
         },
         kinematics: KinematicsOut {
             gears: gears
@@ -402,8 +391,8 @@ pub fn assemble(
                     (
                         n.clone(),
                         GearKin {
-                            speed_rpm: speed * rig.ratios[g],
-                            rotation_hz: rig.gear_hz(g, speed),
+                            speed_rpm: speed * dm.ratios[g],
+                            rotation_hz: dm.gear_hz(g, speed),
                         },
                     )
                 })
@@ -412,21 +401,21 @@ pub fn assemble(
                 .iter()
                 .enumerate()
                 .map(|(j, m)| {
-                    let (p, q) = rig.mesh_gears(j);
+                    let (p, q) = dm.mesh_gears(j);
                     (
                         m.clone(),
                         MeshKin {
                             pinion: gears[p].clone(),
                             mate: gears[q].clone(),
-                            pinion_teeth: rig.meshes[j].teeth,
-                            mesh_frequency_hz: rig.mesh_hz(j, speed),
-                            mesh_order: rig.mesh_order(j),
+                            pinion_teeth: dm.meshes[j].teeth,
+                            mesh_frequency_hz: dm.mesh_hz(j, speed),
+                            mesh_order: dm.mesh_order(j),
                         },
                     )
                 })
                 .collect(),
         },
-        natural_frequencies_hz: rig.modes.frequencies_hz.clone(),
+        natural_frequencies_hz: dm.modes.frequencies_hz.clone(),
         step: StepOut {
             h_s: h0.h_s,
             steps_per_revolution: h0.steps_per_revolution,
@@ -444,12 +433,12 @@ pub fn assemble(
             record_s: s.record_revolutions as f64 * 60.0 / speed,
             tsa_gear: gears[tsa_gear].clone(),
             tsa_revolutions: a0.tsa_revolutions,
-            tsa_mesh_orders: (0..meshes.len()).map(|j| rig.mesh_order(j) / rig.ratios[tsa_gear]).collect(),
+            tsa_mesh_orders: (0..meshes.len()).map(|j| dm.mesh_order(j) / dm.ratios[tsa_gear]).collect(),
         },
         signals: cat.iter().map(|(n, u)| (n.clone(), u.to_string())).collect(),
         cases: case_out,
         crack_sweep: CrackSweepOut {
-            mesh: meshes[rig.cracked].clone(),
+            mesh: meshes[dm.cracked].clone(),
             crack_depth_m: depths.clone(),
             indicators: ind_map,
             trend: trend_map,
@@ -470,87 +459,6 @@ pub fn assemble(
         df_hz: a0.df_hz,
         dt_s: h0.h_s,
     }
-}
-
-fn write(path: &Path, text: &str) -> Result<(), LpmError> {
-    std::fs::write(path, text).map_err(|e| LpmError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })
-}
-
-/// Write `response.json`, `spectrum_<case>.csv`, `time_<case>.csv`, `mesh_stiffness.csv` and the
-/// SVG plots into `dir` (created). Returns the file names written.
-pub fn write_outputs(r: &ResponseReport, dir: &Path) -> Result<Vec<String>, LpmError> {
-    std::fs::create_dir_all(dir).map_err(|e| LpmError::Io {
-        path: dir.display().to_string(),
-        message: e.to_string(),
-    })?;
-    let mut files = Vec::new();
-    let json = serde_json::to_string_pretty(r).map_err(|e| LpmError::Numeric(e.to_string()))?;
-    write(&dir.join("response.json"), &(json + "\n"))?;
-    files.push("response.json".to_string());
-    let header: Vec<String> = r
-        .signals
-        .iter()
-        .map(|(n, u)| format!("{n} [{u}]"))
-        .collect();
-    for c in &r.data {
-        let mut t = format!("frequency [Hz],{}\n", header.join(","));
-        let nb = c.spectra.first().map_or(0, |v| v.len());
-        for k in 0..nb {
-            t.push_str(&format!("{}", k as f64 * r.df_hz));
-            for s in &c.spectra {
-                t.push_str(&format!(",{:e}", s[k]));
-            }
-            t.push('\n');
-        }
-        let name = format!("spectrum_{}.csv", c.file_tag);
-        write(&dir.join(&name), &t)?;
-        files.push(name);
-        let mut t = format!(
-            "time [s],{} angle [deg],{}\n",
-            r.spectrum.tsa_gear,
-            header.join(",")
-        );
-        let nt = c.time_rev.first().map_or(0, |v| v.len());
-        for i in 0..nt {
-            t.push_str(&format!(
-                "{:e},{}",
-                i as f64 * r.dt_s,
-                360.0 * i as f64 / nt as f64
-            ));
-            for s in &c.time_rev {
-                t.push_str(&format!(",{:e}", s[i]));
-            }
-            t.push('\n');
-        }
-        let name = format!("time_{}.csv", c.file_tag);
-        write(&dir.join(&name), &t)?;
-        files.push(name);
-    }
-    // Mesh stiffness over one input revolution, every case and mesh.
-    let mut t = format!("{} angle [deg]", r.settings.input_gear);
-    for c in &r.cases {
-        for m in mesh_model_order(r) {
-            t.push_str(&format!(",{} {} k [N/m]", c.name, m));
-        }
-    }
-    t.push('\n');
-    let n = r.data[0].stiffness_over_rev.first().map_or(0, |v| v.len());
-    for i in 0..n {
-        t.push_str(&format!("{}", 360.0 * i as f64 / n as f64));
-        for cd in &r.data {
-            for k in &cd.stiffness_over_rev {
-                t.push_str(&format!(",{:e}", k[i]));
-            }
-        }
-        t.push('\n');
-    }
-    write(&dir.join("mesh_stiffness.csv"), &t)?;
-    files.push("mesh_stiffness.csv".into());
-    files.extend(super::plot::write_all(r, dir)?);
-    Ok(files)
 }
 
 /// Mesh names in model order (the order of `CaseData::stiffness_over_rev`).

@@ -14,7 +14,7 @@
 //!   `½ k̇_j Δ_j²`), the work of the stiffness variation.
 
 use super::mesh_excitation::MeshExcitation;
-use super::settings::Contact;
+use crate::pipeline::response_settings::Contact;
 
 /// Row-major dense n×n matrix–vector product `y = A x`.
 pub fn matvec(a: &[f64], x: &[f64], y: &mut [f64]) {
@@ -103,8 +103,8 @@ pub struct DynSystem {
     pub damping: Vec<f64>,
     pub k_lin: Vec<f64>,
     pub meshes: Vec<MeshExcitation>,
-    /// Dense direction vector of each mesh.
-    pub v: Vec<Vec<f64>>,
+    /// Dense direction vector `v_j` of each mesh (Paper eqs 21–22).
+    pub mesh_directions: Vec<Vec<f64>>,
     /// Loaded flank `s_j = ±1` of each mesh (set by the static solve).
     pub flank: Vec<f64>,
     /// Constant load vector `δ₀ k_s v_s`.
@@ -184,7 +184,7 @@ impl DynSystem {
 
     /// Mesh deflections `Δ_j = v_j·q`.
     pub fn deflections(&self, q: &[f64]) -> Vec<f64> {
-        self.v.iter().map(|v| dot(v, q)).collect()
+        self.mesh_directions.iter().map(|v| dot(v, q)).collect()
     }
 
     /// Internal force `K_lin q + Σ F_j v_j` at time t.
@@ -192,8 +192,8 @@ impl DynSystem {
         let mut f = vec![0.0; self.n];
         matvec(&self.k_lin, q, &mut f);
         for j in 0..self.meshes.len() {
-            let (fj, _) = self.mesh_force(j, dot(&self.v[j], q), t, w);
-            for (fi, vi) in f.iter_mut().zip(&self.v[j]) {
+            let (fj, _) = self.mesh_force(j, dot(&self.mesh_directions[j], q), t, w);
+            for (fi, vi) in f.iter_mut().zip(&self.mesh_directions[j]) {
                 *fi += fj * vi;
             }
         }
@@ -209,7 +209,7 @@ impl DynSystem {
         matvec(&self.k_lin, q, &mut tmp);
         let lin = 0.5 * dot(q, &tmp) - dot(&self.f_pre, q);
         let mesh: f64 = (0..self.meshes.len())
-            .map(|j| self.mesh_energy(j, dot(&self.v[j], q), t, w))
+            .map(|j| self.mesh_energy(j, dot(&self.mesh_directions[j], q), t, w))
             .sum();
         kin + lin + mesh
     }

@@ -2,6 +2,7 @@
 //! paper's stiffnesses, with this run's FE stiffnesses, and Table 6's measured column), and
 //! `stiffness_ratios.svg`: FE / paper and FE / analytical for every stiffness, on a log axis.
 
+use gearfe_lpm::plot::{category_label, text_width};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::Path;
@@ -46,13 +47,25 @@ pub fn grouped_bars(
     } else {
         (0.0, hi * 1.08)
     };
+    let labels: Vec<String> = groups.iter().map(|g| g.label.clone()).collect();
     let width = 160 + 60 * groups.len() as u32;
-    let root = SVGBackend::new(path, (width.max(640), 420)).into_drawing_area();
+    // Labels wider than a group are written downwards from their tick.
+    let widest = labels.iter().map(|l| text_width(l)).max().unwrap_or(0);
+    let rotate = widest > 60;
+    let label_area = if rotate { widest + 12 } else { 40 };
+    let root = SVGBackend::new(path, (width.max(640), 380 + label_area)).into_drawing_area();
     root.fill(&WHITE)?;
+    let label_style = if rotate {
+        ("sans-serif", 12)
+            .into_font()
+            .transform(FontTransform::Rotate90)
+    } else {
+        ("sans-serif", 12).into_font()
+    };
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 16))
         .margin(12)
-        .x_label_area_size(40)
+        .x_label_area_size(label_area)
         .y_label_area_size(70)
         // Group i is centred on x = i, so the integer ticks fall under the groups.
         .build_cartesian_2d(-0.5..groups.len() as f64 - 0.5, y0..y1)?;
@@ -60,16 +73,8 @@ pub fn grouped_bars(
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(groups.len() + 1)
-        .x_label_formatter(&|x| {
-            let i = x.round();
-            if (x - i).abs() > 1e-6 || i < 0.0 {
-                return String::new();
-            }
-            groups
-                .get(i as usize)
-                .map(|g| g.label.clone())
-                .unwrap_or_default()
-        })
+        .x_label_style(label_style)
+        .x_label_formatter(&|x| category_label(&labels, *x))
         .y_labels(if log { (y1 - y0) as usize + 1 } else { 10 })
         .y_label_formatter(&|y| {
             if !log {
@@ -133,7 +138,11 @@ mod tests {
     fn every_group_label_and_series_is_drawn() {
         let groups: Vec<Group> = (0..11)
             .map(|i| Group {
-                label: format!("g{i}"),
+                label: if i == 5 {
+                    "mode 6 · 1234 Hz (stage2 mesh / torsional)".into()
+                } else {
+                    format!("g{i}")
+                },
                 values: vec![Some(10f64.powi(i - 3)), None, Some(1.0)],
             })
             .collect();

@@ -6,7 +6,8 @@
 //! would.
 
 use super::rig::Rig;
-use gearfe_lpm::response::report::{write_outputs, ResponseReport};
+use gearfe_lpm::response::files::write_outputs;
+use gearfe_lpm::response::report::ResponseReport;
 use gearfe_lpm::response::{run_sweep, SweepRequest};
 use gearfe_lpm::stiffness_file::StiffnessFile;
 use std::path::Path;

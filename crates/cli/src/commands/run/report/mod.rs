@@ -124,7 +124,7 @@ fn write_plots(r: &Report, out: &Path) -> Result<(), String> {
     };
     let groups: Vec<Group> = (1..r.modal.paper.modes.len())
         .map(|i| Group {
-            label: (i + 1).to_string(),
+            label: r.modal.paper.modes[i].label(),
             values: vec![
                 r.modal.paper.frequencies_hz.get(i).copied(),
                 fe_of(i),

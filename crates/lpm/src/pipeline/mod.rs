@@ -1,0 +1,280 @@
+//! The LPM file (`pipelines/paper_table6.toml`): the gear train from which [`Model`] is built.
+//!
+//! Every physical number lives in the file; the code holds only the equations (Paper eqs 5–22)
+//! and the interpretation rules selected in `[model]`. [`Pipeline::parse`] reads and validates
+//! the file (module `parse`; the `[response]` table in `parse_response`, its values in
+//! [`response_settings`]); [`Pipeline::build`] assembles the springs.
+
+mod parse;
+mod parse_response;
+pub mod response_settings;
+
+use crate::error::LpmError;
+use crate::model::{
+    mesh_vector, Gear, Model, Spring, SpringKind, DOFS_PER_GEAR, DOF_THETA, DOF_X, DOF_Y,
+};
+use response_settings::ResponseSettings;
+use std::collections::BTreeMap;
+
+/// Lever arm of the mesh force about a gear axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LeverRadius {
+    /// `r = d/2`, the pitch radius (Table 1's definition, used by the paper's numbers).
+    Pitch,
+    /// `r_b = d/2 · cos α_t`, the base radius (physically correct for a force on the line of action).
+    Base,
+}
+
+/// How a gear's polar inertia is obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InertiaRule {
+    /// Use `inertia_kg_m2` as written.
+    Given,
+    /// The written `inertia_kg_m2` was computed as `m·d²/2` with the diameter where the radius
+    /// belongs; use a quarter of it (`m·(d/2)²/2`, a solid disc at the pitch radius).
+    GivenQuartered,
+    /// Compute a solid disc at the pitch radius, `J = m·(d/2)²/2`, from `mass_kg` and
+    /// `pitch_diameter_m`.
+    SolidDisc,
+}
+
+/// Interpretation options of `[model]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelOptions {
+    pub name: String,
+    /// Power n of cos β in the transverse mesh stiffness `k = K_m cosⁿβ` (eqs 17–19 literally
+    /// give 3; a normal stiffness projected to the transverse plane gives 2).
+    pub helix_cos_power: u32,
+    pub lever_radius: LeverRadius,
+    pub inertia: InertiaRule,
+    /// Eigenvalues below `zero_tol_rel · λ_max` (also negative ones) are set to 0: rigid modes.
+    pub zero_tol_rel: f64,
+}
+
+/// A gear as described in the file (SI units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GearSpec {
+    pub name: String,
+    pub mass_kg: f64,
+    pub inertia_kg_m2: Option<f64>,
+    pub pitch_diameter_m: f64,
+    pub teeth: Option<u32>,
+    line: usize,
+}
+
+/// A gear mesh (eqs 17–22).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshSpec {
+    pub name: String,
+    pub gear: String,
+    pub mate: String,
+    pub k_n_per_m: f64,
+    pub pressure_angle_deg: f64,
+    pub helix_angle_deg: f64,
+    /// Angle of the line of action from the y axis; defaults to the pressure angle (eq 21).
+    pub line_of_action_deg: Option<f64>,
+    pub fitted_from_mode: Option<usize>,
+    line: usize,
+}
+
+/// A torsional shaft between two gears.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShaftSpec {
+    pub name: String,
+    pub gear_a: String,
+    pub gear_b: String,
+    pub k_n_m_per_rad: f64,
+    pub fitted_from_mode: Option<usize>,
+    line: usize,
+}
+
+/// `count` identical bearings under one gear, each with stiffness `kx`, `ky`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BearingSpec {
+    pub name: String,
+    pub gear: String,
+    pub count: u32,
+    pub kx_n_per_m: f64,
+    pub ky_n_per_m: f64,
+    pub fitted_from_mode: Option<usize>,
+    line: usize,
+}
+
+/// A list of reference frequencies (e.g. Table 6 columns), all modes including rigid ones.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reference {
+    pub frequencies_hz: Vec<f64>,
+    pub source: String,
+}
+
+/// Speed range and excitation orders of the interference diagram.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampbellSpec {
+    /// Gear whose speed is the abscissa.
+    pub reference_gear: String,
+    pub speed_min_rpm: f64,
+    pub speed_max_rpm: f64,
+    pub mesh_harmonics: u32,
+    pub steps: usize,
+}
+
+/// A validated pipeline file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pipeline {
+    pub file: String,
+    pub options: ModelOptions,
+    pub gears: Vec<GearSpec>,
+    pub meshes: Vec<MeshSpec>,
+    pub shafts: Vec<ShaftSpec>,
+    pub bearings: Vec<BearingSpec>,
+    pub references: BTreeMap<String, Reference>,
+    pub campbell: Option<CampbellSpec>,
+    /// The `[response]` table (time response, spectra, crack sweep), if present.
+    pub response: Option<ResponseSettings>,
+}
+
+impl Pipeline {
+    /// Read and validate an LPM file.
+    pub fn load(path: &std::path::Path) -> Result<Pipeline, LpmError> {
+        let text = std::fs::read_to_string(path).map_err(|e| LpmError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Pipeline::parse(&text, &path.display().to_string())
+    }
+
+    /// Parse and validate LPM file text; `file` is used in error messages only.
+    pub fn parse(text: &str, file: &str) -> Result<Pipeline, LpmError> {
+        parse::parse(text, file)
+    }
+
+    fn gear_index(&self, name: &str) -> Result<usize, LpmError> {
+        self.gears
+            .iter()
+            .position(|g| g.name == name)
+            .ok_or_else(|| LpmError::Field {
+                file: self.file.clone(),
+                line: 0,
+                field: "gear".into(),
+                message: format!("unknown gear `{name}`"),
+            })
+    }
+
+    /// Polar inertia of a gear under the selected [`InertiaRule`].
+    pub fn inertia_of(&self, g: &GearSpec) -> Result<f64, LpmError> {
+        let r = g.pitch_diameter_m / 2.0;
+        let missing = || LpmError::Field {
+            file: self.file.clone(),
+            line: g.line,
+            field: "gears.inertia_kg_m2".into(),
+            message: "missing".into(),
+        };
+        Ok(match self.options.inertia {
+            InertiaRule::Given => g.inertia_kg_m2.ok_or_else(missing)?,
+            InertiaRule::GivenQuartered => g.inertia_kg_m2.ok_or_else(missing)? / 4.0,
+            InertiaRule::SolidDisc => g.mass_kg * r * r / 2.0,
+        })
+    }
+
+    /// Lever arm of gear `g` in mesh `m` (pitch or base radius, eqs 21–22).
+    pub fn lever_arm(&self, g: &GearSpec, m: &MeshSpec) -> f64 {
+        let r = g.pitch_diameter_m / 2.0;
+        match self.options.lever_radius {
+            LeverRadius::Pitch => r,
+            LeverRadius::Base => {
+                let alpha_n = m.pressure_angle_deg.to_radians();
+                let beta = m.helix_angle_deg.to_radians();
+                let alpha_t = (alpha_n.tan() / beta.cos()).atan();
+                r * alpha_t.cos()
+            }
+        }
+    }
+
+    /// Build the assembled [`Model`].
+    pub fn build(&self) -> Result<Model, LpmError> {
+        let mut gears = Vec::new();
+        for g in &self.gears {
+            gears.push(Gear {
+                name: g.name.clone(),
+                mass_kg: g.mass_kg,
+                inertia_kg_m2: self.inertia_of(g)?,
+            });
+        }
+        let mut springs = Vec::new();
+        for m in &self.meshes {
+            let (ig, im) = (self.gear_index(&m.gear)?, self.gear_index(&m.mate)?);
+            let rg = self.lever_arm(&self.gears[ig], m);
+            let rm = self.lever_arm(&self.gears[im], m);
+            // Default line of action: the pressure angle as eq 21 has it; with the base radius
+            // as lever arm (a physical model) the transverse pressure angle α_t, so that the
+            // line's angle and the lever arm belong to the same transverse geometry.
+            let gamma = match (m.line_of_action_deg, self.options.lever_radius) {
+                (Some(g), _) => g.to_radians(),
+                (None, LeverRadius::Pitch) => m.pressure_angle_deg.to_radians(),
+                (None, LeverRadius::Base) => {
+                    let (an, b) = (
+                        m.pressure_angle_deg.to_radians(),
+                        m.helix_angle_deg.to_radians(),
+                    );
+                    (an.tan() / b.cos()).atan()
+                }
+            };
+            let factor = m
+                .helix_angle_deg
+                .to_radians()
+                .cos()
+                .powi(self.options.helix_cos_power as i32);
+            springs.push(Spring {
+                param: m.name.clone(),
+                value: m.k_n_per_m,
+                factor,
+                direction: mesh_vector(ig, im, gamma, rg, rm),
+                kind: SpringKind::Mesh { gear: ig, mate: im },
+            });
+        }
+        for s in &self.shafts {
+            let (a, b) = (self.gear_index(&s.gear_a)?, self.gear_index(&s.gear_b)?);
+            springs.push(Spring {
+                param: s.name.clone(),
+                value: s.k_n_m_per_rad,
+                factor: 1.0,
+                direction: vec![
+                    (DOFS_PER_GEAR * a + DOF_THETA, 1.0),
+                    (DOFS_PER_GEAR * b + DOF_THETA, -1.0),
+                ],
+                kind: SpringKind::Shaft { a, b },
+            });
+        }
+        for b in &self.bearings {
+            let g = self.gear_index(&b.gear)?;
+            for (axis, suffix, k) in [(DOF_X, "kx", b.kx_n_per_m), (DOF_Y, "ky", b.ky_n_per_m)] {
+                springs.push(Spring {
+                    param: format!("{}.{suffix}", b.name),
+                    value: k,
+                    factor: b.count as f64,
+                    direction: vec![(DOFS_PER_GEAR * g + axis, 1.0)],
+                    kind: SpringKind::Bearing {
+                        gear: g,
+                        axis,
+                        count: b.count,
+                    },
+                });
+            }
+        }
+        Ok(Model { gears, springs })
+    }
+
+    /// Modes (1-based, as in Table 6) that some value in the file was fitted to.
+    pub fn fitted_modes(&self) -> Vec<usize> {
+        let mut v: Vec<usize> = self
+            .meshes
+            .iter()
+            .filter_map(|m| m.fitted_from_mode)
+            .chain(self.shafts.iter().filter_map(|s| s.fitted_from_mode))
+            .chain(self.bearings.iter().filter_map(|b| b.fitted_from_mode))
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    }
+}
