@@ -9,6 +9,7 @@
 //! - [`write_vtu`]: VTK XML UnstructuredGrid of the highest-dimension elements, with point
 //!   fields.
 //! - [`ordering`]: node-numbering diagrams and the gmsh → VTK permutations.
+//! - [`gmsh`]: runs gmsh on a `.geo` (the workspace's one place that starts it).
 //!
 //! ```no_run
 //! let mesh = gearfe_msh::read(std::path::Path::new("box.msh"))?;
@@ -20,6 +21,7 @@ mod builder;
 mod cursor;
 pub mod error;
 mod field;
+pub mod gmsh;
 pub mod mesh;
 pub mod ordering;
 mod read;

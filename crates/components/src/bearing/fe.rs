@@ -134,23 +134,15 @@ fn fresh_mesh(msh: &Path, geo: &Path, text: &str) -> Result<(), ComponentsError>
         message: e.to_string(),
     };
     std::fs::write(geo, text).map_err(io)?;
-    let out = std::process::Command::new("gmsh")
-        .args(["-v", "1", "-2", "-order", "2", "-format", "msh41", "-bin"])
-        .arg(geo)
-        .arg("-o")
-        .arg(msh)
-        .output();
-    match out {
-        Ok(o) if o.status.success() && msh.is_file() => Ok(()),
-        Ok(o) => Err(ComponentsError::Mesh {
+    gearfe_msh::gmsh::Gmsh::new(gearfe_msh::gmsh::Mode::Mesh { dim: 2, order: 2 })
+        .encoding(gearfe_msh::gmsh::Encoding::Binary)
+        .verbosity(1)
+        .hint(", or revert components.toml to the committed geometry")
+        .run(geo, msh)
+        .map_err(|e| ComponentsError::Mesh {
             path: msh.display().to_string(),
-            message: format!("{why}, and gmsh failed: {}", String::from_utf8_lossy(&o.stderr)),
-        }),
-        Err(e) => Err(ComponentsError::Mesh {
-            path: msh.display().to_string(),
-            message: format!("{why}, and gmsh could not be run ({e}): install gmsh (`apt-get install gmsh`) or revert components.toml to the committed geometry"),
-        }),
-    }
+            message: format!("{why}, and it could not be made: {e}"),
+        })
 }
 
 /// Hertz half-width (m) of the most loaded roller's inner contact under radial load `f` (N):
