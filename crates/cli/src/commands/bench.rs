@@ -1,6 +1,7 @@
 //! `gearfe bench [--size N] [--cases K] [--ordering auto|amd|nd] [--ccx]`: times the solver on a
 //! tet10 cantilever block (`--mode block`, the default; `--mode tooth3d|convergence3d` are the
-//! 3-D gear tooth jobs of `bench_tooth.rs`, which reuse the CalculiX deck writer and reader here):
+//! 3-D gear tooth jobs of `bench_tooth.rs`, which reuse the ccx runner here; the CalculiX deck
+//! writer and reader are [`gearfe_fem::calculix`]):
 //! a block of 0.4 × 0.2 × 0.2 m steel, clamped at x = 0, a 10 kN force on the face x = 0.4 m,
 //! meshed by gmsh into `results/bench/`, and optionally the same job in
 //! CalculiX with the same nodal loads.
@@ -12,11 +13,11 @@
 //! steps in one run (one input read; ccx factors again in every step), and the largest nodal
 //! displacement difference relative to the largest displacement.
 
-use gearfe_fem::element::tet10::GMSH_TO_ABAQUS;
+use gearfe_fem::calculix::{read_dat, write_deck};
 use gearfe_fem::{assemble, factorize_with, solve, Analysis, LoadCase, LoadKind, Material};
 use gearfe_fem::{Model, Ordering};
-use gearfe_msh::{ElementType, Mesh};
-use std::fmt::Write as _;
+use gearfe_msh::gmsh::{Encoding, Gmsh, Mode};
+use gearfe_msh::Mesh;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -81,11 +82,7 @@ pub(super) fn peak_mib() -> Option<f64> {
     Some(kb / 1024.0)
 }
 
-pub(super) fn run_tool(
-    cmd: &mut Command,
-    what: &str,
-    hint: &str,
-) -> Result<std::process::Output, String> {
+fn run_tool(cmd: &mut Command, what: &str, hint: &str) -> Result<std::process::Output, String> {
     let out = cmd.output().map_err(|e| {
         if e.kind() == std::io::ErrorKind::NotFound {
             format!("{what} not found on PATH: {hint}")
@@ -122,14 +119,11 @@ fn make_mesh(dir: &Path, size: usize) -> Result<PathBuf, String> {
     std::fs::write(&geo, text).map_err(|e| format!("{}: {e}", geo.display()))?;
     let msh = dir.join(format!("box_{size}.msh"));
     let t = Instant::now();
-    run_tool(
-        Command::new("gmsh")
-            .args(["-3", "-order", "2", "-format", "msh41", "-bin", "-o"])
-            .arg(&msh)
-            .arg(&geo),
-        "gmsh",
-        "install it (Debian: apt-get install gmsh) to generate the bench mesh",
-    )?;
+    Gmsh::new(Mode::Mesh { dim: 3, order: 2 })
+        .encoding(Encoding::Binary)
+        .hint("; the bench meshes its block with it")
+        .run(&geo, &msh)
+        .map_err(|e| e.to_string())?;
     eprintln!(
         "gmsh: h = {:.2} mm, {:.1} s",
         h * 1e3,
@@ -231,102 +225,6 @@ pub(super) fn largest_difference(ours: &[Vec<f64>], other: &[Vec<f64>]) -> (f64,
     (diff, at)
 }
 
-/// Writes the CalculiX input: C3D10 elements (Abaqus node order), the material, the `fixed`
-/// nodes held in x, y, z, and one `*STATIC` step per load case with our consistent nodal loads
-/// as `*CLOAD` (so both programs solve the same discrete problem).
-///
-/// Numbers are written with 13 significant digits (`{:.12e}`, at most 20 characters): ccx
-/// cuts number fields at 20 characters without a message, which turned a round-off load of
-/// −2.44e-15 N into −2.44 N and the comparison into a 1e-3 difference.
-pub(super) fn write_inp(
-    path: &Path,
-    title: &str,
-    mesh: &Mesh,
-    material: Material,
-    fixed: &[usize],
-    cases: &[LoadCase],
-) -> Result<(), String> {
-    let mut s = format!("*HEADING\n{title}\n*NODE, NSET=NALL\n");
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        let _ = writeln!(s, "{}, {:.12e}, {:.12e}, {:.12e}", i + 1, x[0], x[1], x[2]);
-    }
-    s.push_str("*ELEMENT, TYPE=C3D10, ELSET=EALL\n");
-    let mut id = 0;
-    for e in mesh.elements.iter().filter(|e| e.kind.dim() == 3) {
-        if e.kind != ElementType::Tet10 {
-            return Err(format!(
-                "element {} is {}: the bench writes tet10 only",
-                e.tag,
-                e.kind.name()
-            ));
-        }
-        id += 1;
-        let nodes: Vec<String> = GMSH_TO_ABAQUS
-            .iter()
-            .map(|&g| (e.nodes[g] + 1).to_string())
-            .collect();
-        let _ = writeln!(s, "{id}, {}", nodes.join(", "));
-    }
-    let _ = write!(
-        s,
-        "*MATERIAL, NAME=STEEL\n*ELASTIC\n{:e}, {}\n*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n\
-         *BOUNDARY\n",
-        material.youngs_modulus, material.poisson_ratio
-    );
-    for &n in fixed {
-        let _ = writeln!(s, "{}, 1, 3", n + 1);
-    }
-    for c in cases {
-        s.push_str("*STEP\n*STATIC\n*CLOAD, OP=NEW\n");
-        for (dof, &f) in c.f.iter().enumerate() {
-            if f != 0.0 {
-                let _ = writeln!(s, "{}, {}, {:.12e}", dof / 3 + 1, dof % 3 + 1, f);
-            }
-        }
-        s.push_str("*NODE PRINT, NSET=NALL\nU\n*END STEP\n");
-    }
-    std::fs::write(path, s).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-/// The displacements of every `*NODE PRINT` block of a CalculiX `.dat` file, per step, as
-/// full vectors (3 per node, nodes numbered from 1).
-pub(super) fn read_dat(path: &Path, n_nodes: usize) -> Result<Vec<Vec<f64>>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut steps: Vec<Vec<f64>> = Vec::new();
-    let mut inside = false;
-    for (ln, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if t.starts_with("displacements") {
-            steps.push(vec![0.0; 3 * n_nodes]);
-            inside = true;
-            continue;
-        }
-        if !inside || t.is_empty() {
-            continue;
-        }
-        let f: Vec<&str> = t.split_whitespace().collect();
-        let node = f.first().and_then(|v| v.parse::<usize>().ok());
-        let (Some(node), 4) = (node, f.len()) else {
-            inside = false;
-            continue;
-        };
-        if node == 0 || node > n_nodes {
-            return Err(format!(
-                "{}:{}: node {node} out of range",
-                path.display(),
-                ln + 1
-            ));
-        }
-        let u = steps.last_mut().expect("a block was opened");
-        for c in 0..3 {
-            u[3 * (node - 1) + c] = f[c + 1]
-                .parse()
-                .map_err(|_| format!("{}:{}: bad number '{}'", path.display(), ln + 1, f[c + 1]))?;
-        }
-    }
-    Ok(steps)
-}
-
 /// Runs ccx on `stem`.inp in `dir`; returns (wall time s, solver named in its output).
 pub(super) fn run_ccx(dir: &Path, stem: &str) -> Result<(f64, String), String> {
     let t = Instant::now();
@@ -410,18 +308,20 @@ pub fn run(args: Args) -> Result<(), String> {
     }
     let dir = &args.out;
     let title = "gearfe bench cantilever block";
-    write_inp(
+    let e = |e: gearfe_fem::FemError| e.to_string();
+    write_deck(
         &dir.join("bench1.inp"),
         title,
         &mesh,
         STEEL,
         &clamp,
         &cases[..1],
-    )?;
-    write_inp(&dir.join("benchk.inp"), title, &mesh, STEEL, &clamp, &cases)?;
+    )
+    .map_err(e)?;
+    write_deck(&dir.join("benchk.inp"), title, &mesh, STEEL, &clamp, &cases).map_err(e)?;
     let (c1, solver) = run_ccx(dir, "bench1")?;
     let (ck, _) = run_ccx(dir, "benchk")?;
-    let steps = read_dat(&dir.join("benchk.dat"), mesh.nodes.len())?;
+    let steps = read_dat(&dir.join("benchk.dat"), mesh.nodes.len()).map_err(e)?;
     if steps.len() != k {
         return Err(format!(
             "benchk.dat holds {} displacement blocks, expected {k}",

@@ -4,11 +4,13 @@
 //! number), meshed by gmsh on demand into `OUT/tooth3d/` (git-ignored: 17 strips make a finer
 //! mesh than the committed 9-strip sample, several MB).
 //!
-//! `tooth3d`: the N positions with one factorization (assembly, one sparse Cholesky, N solves)
+//! `tooth3d`: the N positions with one factorization
+//! ([`gearfe_gear::fe::tooth::solve_positions`]: model, assembly, one sparse Cholesky, N solves)
 //! against N independent runs (assembly, factorization and one solve each — what N separate
 //! static jobs would do after reading the mesh), the largest difference between the two sets
 //! of displacements, and with `--ccx` CalculiX on the same mesh, fixed nodes and nodal loads:
-//! 1 step, and N `*STATIC` steps in one run (as the block benchmark of `bench.rs` does).
+//! 1 step, and N `*STATIC` steps in one run (as the block benchmark of `bench.rs` does; the
+//! deck and the `.dat` reader are [`gearfe_fem::calculix`]).
 //!
 //! The mesh: the pipeline's `.geo` of that model with two gmsh options appended — straight-sided
 //! tet10 (`Mesh.SecondOrderLinear = 1`, no high-order optimization). Curved tet10 (the writer's
@@ -23,14 +25,17 @@
 //! relative change from each level to the next: the 3-D convergence study that issue 4 puts in
 //! the benchmark command, not in the test suite.
 
-use super::bench::{largest_difference, peak_mib, read_dat, run_ccx, run_tool, write_inp, Args};
-use gearfe_fem::{assemble, factorize, solve, Analysis, LoadCase, LoadKind, Model};
+use super::bench::{largest_difference, peak_mib, run_ccx, Args};
+use gearfe_fem::calculix::{read_dat, write_deck};
+use gearfe_fem::{assemble, factorize, solve, Analysis, FemError};
 use gearfe_gear::fe::rig::load_positions;
-use gearfe_gear::fe::tooth::{tooth_stiffness, LoadPosition, SectionSpec, ToothStiffness};
+use gearfe_gear::fe::tooth::{
+    solve_positions, tooth_stiffness, LoadPosition, SectionSpec, ToothStiffness,
+};
 use gearfe_gear::geometry::config::{GearPipeline, MeshConfig};
+use gearfe_msh::gmsh::{Encoding, Gmsh, Mode};
 use gearfe_msh::Mesh;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
 /// The 3-D model: the pipeline, the mesh entry (the pipeline's 3-D mesh with `positions`
@@ -114,15 +119,12 @@ fn make_mesh(p: &GearPipeline, m: &MeshConfig, dir: &Path) -> Result<PathBuf, St
     std::fs::write(&geo, &text).map_err(|e| format!("{}: {e}", geo.display()))?;
     let _ = std::fs::remove_file(&msh);
     let t = Instant::now();
-    run_tool(
-        Command::new("gmsh")
-            .arg(&geo)
-            .args(["-3", "-order", "2", "-format", "msh41", "-bin", "-v", "2"])
-            .args(["-setnumber", "refine", &m.refine.to_string(), "-o"])
-            .arg(&msh),
-        "gmsh",
-        "install it (Debian: apt-get install gmsh) to make the 3-D tooth mesh",
-    )?;
+    Gmsh::new(Mode::Mesh { dim: 3, order: 2 })
+        .encoding(Encoding::Binary)
+        .args(&["-setnumber", "refine", &m.refine.to_string()])
+        .hint("; the 3-D tooth mesh is made with it")
+        .run(&geo, &msh)
+        .map_err(|e| e.to_string())?;
     eprintln!(
         "gmsh: {} ({} strips of {:.3} mm, refine {}) in {:.1} s",
         msh.display(),
@@ -134,69 +136,57 @@ fn make_mesh(p: &GearPipeline, m: &MeshConfig, dir: &Path) -> Result<PathBuf, St
     Ok(msh)
 }
 
-/// The bore fixed, the N load cases (the pipeline's force normal to the flank on each strip).
-fn model_and_loads(t: &Tooth3d) -> Result<(Model<'_>, Vec<LoadCase>, Vec<usize>), String> {
-    let e = |e: gearfe_fem::FemError| format!("{}: {e}", t.file.display());
-    let fe =
-        t.p.fe
-            .as_ref()
-            .ok_or("the gear pipeline has no [fe] table")?;
-    let mut model = Model::new(&t.mesh, Analysis::Solid3d, fe.material(), 1.0).map_err(e)?;
-    model.fix_group("bore", &[0, 1, 2], None).map_err(e)?;
-    let bore = model
-        .group_nodes(model.group("bore", &[2], "the fixed bore").map_err(e)?)
-        .map_err(e)?;
-    let mut cases = Vec::new();
-    for q in &t.positions {
-        let mut c = LoadCase::new(&model);
-        let f = q.direction.map(|d| fe.force_n * d);
-        c.add(&model, &q.group, LoadKind::Force(f)).map_err(e)?;
-        cases.push(c);
-    }
-    Ok((model, cases, bore))
-}
-
 /// `gearfe bench --mode tooth3d`.
 pub fn run_tooth(args: &Args) -> Result<(), String> {
     let dir = args.out.join("tooth3d");
     let t = model(args, args.refine, &dir)?;
     let n = t.positions.len();
-    let (model, cases, bore) = model_and_loads(&t)?;
-    let e = |e: gearfe_fem::FemError| e.to_string();
-    // One factorization, N solves.
-    let t0 = Instant::now();
-    let sys = assemble(&model).map_err(e)?;
-    let asm = t0.elapsed().as_secs_f64();
-    let t1 = Instant::now();
-    let f = factorize(&model, &sys).map_err(e)?;
-    let fac = t1.elapsed().as_secs_f64();
-    let t2 = Instant::now();
-    let u = solve(&sys, &f, &cases);
-    let sol = t2.elapsed().as_secs_f64();
-    let (nnz_l, flops) = (f.stats.nnz_l, f.stats.flops);
-    drop(f);
+    let fe =
+        t.p.fe
+            .as_ref()
+            .ok_or("the gear pipeline has no [fe] table")?;
+    let e = |e: FemError| format!("{}: {e}", t.file.display());
+    // One factorization, N solves: the bore fixed, the pipeline's force normal to the flank on
+    // each strip.
+    let solved = solve_positions(
+        &t.mesh,
+        Analysis::Solid3d,
+        fe.material(),
+        1.0,
+        "bore",
+        &t.positions,
+        fe.force_n,
+    )
+    .map_err(e)?;
+    let (model, cases, u) = (&solved.model, &solved.cases, &solved.displacements);
+    let bore = model
+        .group_nodes(model.group("bore", &[2], "the fixed bore").map_err(e)?)
+        .map_err(e)?;
+    let (asm, fac, sol) = (solved.assemble_s, solved.factor_s, solved.solve_s);
+    let (nnz_l, flops) = (solved.factor_stats.nnz_l, solved.factor_stats.flops);
+    let dofs = solved.dofs;
     let one = asm + fac + sol;
     // N independent runs.
     let (mut ia, mut ifs) = (0.0, 0.0);
     let mut ui = Vec::with_capacity(n);
-    for c in &cases {
+    for c in cases {
         let t0 = Instant::now();
-        let s = assemble(&model).map_err(e)?;
+        let s = assemble(model).map_err(e)?;
         let a = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
-        let fj = factorize(&model, &s).map_err(e)?;
+        let fj = factorize(model, &s).map_err(e)?;
         let mut uj = solve(&s, &fj, std::slice::from_ref(c));
         ifs += t1.elapsed().as_secs_f64();
         ia += a;
         ui.push(uj.pop().ok_or("no solution")?);
     }
-    let (d_ind, _) = largest_difference(&u, &ui);
+    let (d_ind, _) = largest_difference(u, &ui);
     println!(
         "gearfe bench --mode tooth3d: {} ({} tet10 elements, {} nodes, {} unknowns, face {} mm), {n} positions, {} threads",
         t.file.display(),
         t.mesh.elements.iter().filter(|e| e.kind.dim() == 3).count(),
         model.active_nodes.iter().filter(|a| **a).count(),
-        sys.n,
+        dofs,
         t.face_width_m * 1e3,
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
@@ -206,7 +196,7 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
         flops,
         peak_mib().unwrap_or(f64::NAN)
     );
-    println!("  one factorization: assembly {asm:.2} s, factorization {fac:.2} s, {n} solves {sol:.2} s, total {one:.2} s");
+    println!("  one factorization: model and assembly {asm:.2} s, factorization {fac:.2} s, {n} solves {sol:.2} s, total {one:.2} s");
     println!(
         "  {n} independent runs: assembly {ia:.2} s, factorization + solve {ifs:.2} s, total {:.2} s",
         ia + ifs
@@ -221,33 +211,35 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
         return Ok(());
     }
     let title = format!("gearfe bench tooth3d: {} with {n} load strips", t.m.msh);
-    let material = t.p.fe.as_ref().ok_or("no [fe]")?.material();
-    write_inp(
+    let material = fe.material();
+    write_deck(
         &dir.join("tooth1.inp"),
         &title,
         &t.mesh,
         material,
         &bore,
         &cases[..1],
-    )?;
-    write_inp(
+    )
+    .map_err(e)?;
+    write_deck(
         &dir.join("toothk.inp"),
         &title,
         &t.mesh,
         material,
         &bore,
-        &cases,
-    )?;
+        cases,
+    )
+    .map_err(e)?;
     let (c1, solver) = run_ccx(&dir, "tooth1")?;
     let (ck, _) = run_ccx(&dir, "toothk")?;
-    let steps = read_dat(&dir.join("toothk.dat"), t.mesh.nodes.len())?;
+    let steps = read_dat(&dir.join("toothk.dat"), t.mesh.nodes.len()).map_err(e)?;
     if steps.len() != n {
         return Err(format!(
             "toothk.dat holds {} displacement blocks, expected {n}",
             steps.len()
         ));
     }
-    let (diff, (j, i)) = largest_difference(&u, &steps);
+    let (diff, (j, i)) = largest_difference(u, &steps);
     println!("\nCalculiX ({solver}), {n} cases as {n} *STATIC steps in one run:");
     println!(
         "  {:<6} {:>16} {:>10} {:>10}",

@@ -13,6 +13,7 @@
 //! The same solves give the influence coefficients on the neighbouring teeth (the section
 //! through the rotated load point of tooth ±1), which the load-sharing model of the mesh uses.
 
+use gearfe_fem::solver::FactorStats;
 use gearfe_fem::{
     assemble, factorize, post, solve, Analysis, FemError, LoadCase, LoadKind, Material, Model,
 };
@@ -164,6 +165,8 @@ pub struct PositionSolves<'a> {
     pub factor_s: f64,
     /// See `assemble_s`.
     pub solve_s: f64,
+    /// Sizes and times of the factorization (nnz(L), flops).
+    pub factor_stats: FactorStats,
 }
 
 /// Builds the model of `mesh` (group `fixed` held in every direction), puts `force_n` along
@@ -206,6 +209,7 @@ pub fn solve_positions<'a>(
         assemble_s,
         factor_s,
         solve_s: t2.elapsed().as_secs_f64(),
+        factor_stats: factor.stats.clone(),
     })
 }
 
@@ -234,6 +238,7 @@ pub fn tooth_stiffness(
         assemble_s,
         factor_s,
         solve_s,
+        ..
     } = solve_positions(
         mesh,
         analysis,
