@@ -21,6 +21,18 @@ pub fn polar_moment(d: f64) -> f64 {
     PI * d.powi(4) / 32.0
 }
 
+/// Saint-Venant torsional rigidity G·J (N·m²) of the shaft's body, its first plain segment
+/// (solid circle, J = π d⁴ / 32, [`polar_moment`]; G = E / (2 (1 + ν))), with that diameter
+/// (m); `None` when the shaft has no plain segment.
+pub fn body_torsional_rigidity(shaft: &ShaftSpec, m: &MaterialSpec) -> Option<(f64, f64)> {
+    let d = shaft
+        .segments
+        .iter()
+        .find(|s| s.role == SegmentRole::Plain)?
+        .diameter_m;
+    Some((m.shear_modulus_pa() * polar_moment(d), d))
+}
+
 /// `Σ L_i / (G J_i)` over all segments (rad per N·m): end face to end face.
 pub fn end_to_end_torsion_compliance(shaft: &ShaftSpec, m: &MaterialSpec) -> f64 {
     let g = m.shear_modulus_pa();

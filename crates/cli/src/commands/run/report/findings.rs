@@ -3,7 +3,7 @@
 
 use super::stiffness::{analytic_meshes, transverse_mean};
 use super::Report;
-use gearfe_components::pipeline::SegmentRole;
+use gearfe_components::shaft::beam::body_torsional_rigidity;
 use std::fmt::Write as _;
 
 /// Plain-words findings, each computed from the inputs and results.
@@ -52,25 +52,19 @@ pub(super) fn findings_section(r: &Report, s: &mut String) {
         }
     }
     let mat = &r.rig.components.material;
-    let g = mat.youngs_modulus_pa / (2.0 * (1.0 + mat.poisson_ratio));
+    let g = mat.shear_modulus_pa();
     for sh in &paper.shafts {
-        // The diameter of the shaft's body (its plain segment) in the components file.
-        let Some(d) = r
+        // G·J of the shaft's body (its plain segment) in the components file.
+        let Some((gj, d)) = r
             .rig
             .components
             .shafts
             .iter()
             .find(|c| c.name == sh.name)
-            .and_then(|c| {
-                c.segments
-                    .iter()
-                    .find(|x| x.role == SegmentRole::Plain)
-                    .map(|x| x.diameter_m)
-            })
+            .and_then(|c| body_torsional_rigidity(c, mat))
         else {
             continue;
         };
-        let gj = g * std::f64::consts::PI * d.powi(4) / 32.0;
         let fe = st.shafts.get(&sh.name).map(|x| x.torsional_n_m_per_rad);
         let _ = writeln!(
             s,
