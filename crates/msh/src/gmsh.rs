@@ -8,7 +8,8 @@
 //! that meshes itself). It fails when gmsh cannot be started (not installed: the message says
 //! how to install it, then the caller's [`Gmsh::hint`]), exits with an error, prints an
 //! `Error` line (gmsh 4 exits with 0 after some errors) or writes no `.msh`; the message then
-//! holds the `.geo` path and gmsh's output.
+//! holds the `.geo` path and gmsh's output (standard output and error; its first 30 and last 10
+//! lines when longer).
 //!
 //! ```no_run
 //! use gearfe_msh::gmsh::{Encoding, Gmsh, Mode};
@@ -224,10 +225,27 @@ impl Gmsh {
                 program: self.program.clone(),
                 geo: geo.into(),
                 status,
-                log: log.trim().to_string(),
+                log: shorten(log.trim()),
             }),
         }
     }
+}
+
+/// The log's first 30 and last 10 lines when it is longer (a broken `.geo` can make gmsh
+/// print the same error thousands of times).
+fn shorten(log: &str) -> String {
+    const HEAD: usize = 30;
+    const TAIL: usize = 10;
+    let lines: Vec<&str> = log.lines().collect();
+    if lines.len() <= HEAD + TAIL {
+        return log.to_string();
+    }
+    format!(
+        "{}\n… ({} lines left out) …\n{}",
+        lines[..HEAD].join("\n"),
+        lines.len() - HEAD - TAIL,
+        lines[lines.len() - TAIL..].join("\n")
+    )
 }
 
 #[cfg(test)]
@@ -272,5 +290,12 @@ mod tests {
             "{e}"
         );
         let _ = std::fs::remove_file(&geo);
+        let long: Vec<String> = (0..100).map(|i| format!("Error   : line {i}")).collect();
+        let s = shorten(&long.join("\n"));
+        assert!(
+            s.contains("line 29\n… (60 lines left out) …\nError   : line 90"),
+            "{s}"
+        );
+        assert!(s.ends_with("line 99"));
     }
 }
