@@ -43,6 +43,11 @@
 //! floating bodies' G (the rigid translation's effect on the row: the sum of its coefficients
 //! on the body's nodes) are shared by both formulations; node-to-segment's rows, G and forces
 //! are computed exactly as before the option existed (bit-identical results).
+//!
+//! Where each part is: `node_to_segment.rs` (projection, master normals, the rows of the
+//! default formulation), `mortar.rs` (the weighted gaps), `condensed.rs` (C, g_f, G and the full
+//! field from λ), `active_set.rs` (the iteration, and [`solve_lcp`], the same iteration for any
+//! dense SPD LCP `w = A z + q`).
 
 mod active_set;
 mod condensed;
