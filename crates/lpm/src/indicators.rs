@@ -166,8 +166,8 @@ pub fn mesh_orders(n: usize, mesh_orders: &[usize]) -> (Vec<usize>, Vec<usize>) 
 /// (Lebold et al. 2000).
 pub const SHAFT_ORDERS: [usize; 2] = [1, 2];
 
-/// Difference signal (FM4's input): TSA without shaft orders 1, 2, the mesh harmonics and their
-/// first-order sidebands, and DC.
+/// Difference signal (the input of Stewart 1977 FM4, its kurtosis): TSA without shaft orders 1, 2,
+/// the mesh harmonics and their first-order sidebands, and DC.
 pub fn difference_signal(tsa: &[f64], mesh: &[usize]) -> Vec<f64> {
     let (h, sb) = mesh_orders(tsa.len(), mesh);
     let mut all: Vec<usize> = SHAFT_ORDERS.to_vec();
@@ -185,7 +185,8 @@ pub fn residual_signal(tsa: &[f64], mesh: &[usize]) -> Vec<f64> {
     remove_orders(tsa, &all, true)
 }
 
-/// FM0 = peak-to-peak of the TSA / Σ amplitudes of the mesh harmonics; `None` if they are 0.
+/// Stewart 1977 FM0 = peak-to-peak of the TSA / Σ amplitudes of the mesh harmonics; `None` if they
+/// are 0.
 pub fn fm0(tsa: &[f64], mesh: &[usize]) -> Option<f64> {
     let (h, _) = mesh_orders(tsa.len(), mesh);
     let amp = order_amplitudes(tsa);
@@ -195,9 +196,9 @@ pub fn fm0(tsa: &[f64], mesh: &[usize]) -> Option<f64> {
     (sum > 0.0).then(|| (max - min) / sum)
 }
 
-/// NA4 of `current` (a residual signal) given the `Σ(r−r̄)²` of the run's earlier records
-/// (`history`, all of the same length N; the current record is added to the average here).
-/// `None` if the averaged variance is 0.
+/// NA4 (Zakrajsek et al. 1993) of `current` (a residual signal) given the `Σ(r−r̄)²` of the run's
+/// earlier records (`history`, all of the same length N; the current record is added to the average
+/// here). `None` if the averaged variance is 0.
 pub fn na4(current: &[f64], history: &[f64]) -> Option<f64> {
     let n = current.len() as f64;
     let m = mean(current);

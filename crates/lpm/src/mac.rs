@@ -3,7 +3,7 @@
 //! Two models of the same rig with different stiffnesses (the paper's and the FE's) order their
 //! modes differently, so comparing "mode 5" with "mode 5" compares different motions. The MAC
 //! compares shapes instead (Allemang & Brown 1982, *Proc. 1st IMAC*, 110–116; Allemang 2003,
-//! *Sound & Vibration* 37(8), 14–23, eq. 1), here in its mass-weighted form, since both models
+//! *Sound & Vibration* 37(8), 14–23, eq 1), here in its mass-weighted form, since both models
 //! share one mass matrix M:
 //!
 //! ```text
@@ -29,8 +29,8 @@ use faer::Mat;
 /// The MAC above which a pairing is unique (see the module doc).
 pub const UNAMBIGUOUS: f64 = 0.5;
 
-/// Mass-weighted MAC of two shapes. Errors on a length that is not M's size or a shape of zero
-/// M-norm (the MAC is then undefined, not 0).
+/// Mass-weighted MAC of two shapes (Allemang 2003 eq 1). Errors on a length that is not M's size or
+/// a shape of zero M-norm (the MAC is then undefined, not 0).
 pub fn mac(a: &[f64], b: &[f64], m: &Mat<f64>) -> Result<f64, LpmError> {
     let n = m.nrows();
     if a.len() != n || b.len() != n || m.ncols() != n {

@@ -24,7 +24,8 @@ pub struct Modes {
     pub shapes: Vec<Vec<f64>>,
 }
 
-/// Solve `K Q = ω² M Q`; eigenvalues below `zero_tol_rel · λ_max` become 0.
+/// Solve `K Q = ω² M Q`, the free undamped `M ẍ + K x = 0` (Paper eqs 3–4); eigenvalues below
+/// `zero_tol_rel · λ_max` become 0.
 pub fn solve(m: &Mat<f64>, k: &Mat<f64>, zero_tol_rel: f64) -> Result<Modes, LpmError> {
     let n = m.nrows();
     if m.ncols() != n || k.nrows() != n || k.ncols() != n || n == 0 {

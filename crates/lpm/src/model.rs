@@ -72,7 +72,7 @@ impl Spring {
     }
 }
 
-/// Direction vector of a mesh spring on the (x, y, θ) DOFs of `gear` and `mate` (eqs 21–22):
+/// Direction vector of a mesh spring on the (x, y, θ) DOFs of `gear` and `mate` (Paper eqs 21–22):
 /// `Δ = (x_m − x_g) sin γ + (y_m − y_g) cos γ + r_m θ_m − r_g θ_g`, i.e.
 /// `v = [−sin γ, −cos γ, −r_g, sin γ, cos γ, r_m]`. `gamma_rad` is the angle of the line of action
 /// from the y axis (the pressure angle in the paper's layout), `r_*` the lever arms.
@@ -125,7 +125,8 @@ impl Model {
         }
     }
 
-    /// Diagonal mass matrix (eqs 5–16: `m_i` on x and y, `J_i` on θ).
+    /// Diagonal mass matrix: `m_i` on x and y, `J_i` on θ (the inertia side of
+    /// [`Model::stiffness_matrix`]'s equations).
     pub fn mass_matrix(&self) -> Mat<f64> {
         let n = self.ndof();
         let mut m = Mat::zeros(n, n);
@@ -138,7 +139,8 @@ impl Model {
         m
     }
 
-    /// Stiffness matrix `K = Σ k_s v_s v_sᵀ` (eqs 5–16 with the mesh force `K_m · Δ`).
+    /// Stiffness matrix `K = Σ k_s v_s v_sᵀ` (Paper eqs 5–16 with the mesh force `K_m · Δ`; eq 10
+    /// read with its missing `r_2`).
     pub fn stiffness_matrix(&self) -> Mat<f64> {
         let n = self.ndof();
         let mut k = Mat::zeros(n, n);

@@ -555,7 +555,8 @@ impl Pipeline {
         }
     }
 
-    /// Build the assembled [`Model`].
+    /// Build the assembled [`Model`]: each mesh's spring is `k = K_m cosⁿβ` along the transverse
+    /// line of action, n = `model.helix_cos_power` (Paper eqs 17–20).
     pub fn build(&self) -> Result<Model, LpmError> {
         let mut gears = Vec::new();
         for g in &self.gears {

@@ -13,7 +13,8 @@ use crate::modal::Modes;
 use crate::model::Model;
 use std::f64::consts::PI;
 
-/// `sens[i][j] = ∂f_i/∂p_j` in Hz per parameter unit, parameters in `model.param_names()` order.
+/// `sens[i][j] = ∂f_i/∂p_j` (Fox & Kapoor 1968, module doc) in Hz per parameter unit, parameters in
+/// `model.param_names()` order.
 pub fn frequency_sensitivities(model: &Model, modes: &Modes) -> Vec<Vec<f64>> {
     let names = model.param_names();
     modes

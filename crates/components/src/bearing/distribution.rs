@@ -167,7 +167,8 @@ impl RollerSet {
     /// Solves the inner ring's displacement under `force` (N, x and y) with the rollers at
     /// phase φ from −y: the minimum of the convex potential Π (damped Newton with a
     /// Levenberg term where the Hessian is singular — no roller or one roller in contact — and
-    /// a backtracking line search). `what` names the bearing.
+    /// a backtracking line search). `what` names the bearing. The roller kinematics and
+    /// equilibrium are Harris & Kotzalas 2007's (module doc).
     pub fn solve_force(
         &self,
         force: [f64; 2],

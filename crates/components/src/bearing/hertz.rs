@@ -35,8 +35,9 @@ pub struct LineContact {
     pub peak_pressure_pa: f64,
 }
 
-/// Hertz line contact of `a` and `b` under `load_n_per_m` per unit length; `None` when the
-/// curvatures do not make a contact (1/R ≤ 0) or the load is not positive.
+/// Hertz line contact (Johnson 1985 eq 4.43) of `a` and `b` under `load_n_per_m` per unit
+/// length; `None` when the curvatures do not make a contact (1/R ≤ 0) or the load is not
+/// positive.
 pub fn line_contact(a: Body, b: Body, load_n_per_m: f64) -> Option<LineContact> {
     let curv = 1.0 / a.radius_m + 1.0 / b.radius_m;
     if !(curv > 0.0 && load_n_per_m > 0.0) {
@@ -108,7 +109,7 @@ impl RollerStack {
 /// centre the datum between them); each ring wall from [`half_space_approach`] with the datum at
 /// the wall's depth — an approximation for a wall held on a rigid bore or housing (the layer's
 /// constant differs by O(1) from the half-space's against brackets of ~17 per term, a few % of the
-/// total). `None` for a non-positive load.
+/// total). `None` for a non-positive load. Approaches: Johnson 1985 §4.3 (module doc).
 #[allow(clippy::too_many_arguments)]
 pub fn roller_stack(
     q_n: f64,

@@ -52,7 +52,7 @@ pub fn default_profile_drops(b: &BearingSpec, laminae: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The ISO/TS 16281 roller set of `b`; `profiled` adds the default logarithmic crown.
+/// The ISO/TS 16281:2008 roller set of `b`; `profiled` adds the default logarithmic crown.
 pub fn iso_roller_set(b: &BearingSpec, profiled: bool) -> RollerSet {
     let mut set = super::roller_set(b);
     set.k_n = roller_stiffness_si(b.roller_effective_length_m);

@@ -6,8 +6,8 @@
 //! For every model and both roller phases (a roller on the operating load's line, and the load
 //! line between two rollers), at the operating reaction F_op (a vector: the gear's weight share
 //! plus its share of the mesh force, `components.toml`):
-//! - eqs 31–32: `k = |F| / |δ|` under the combined load; eqs 33–34: `k_x = F_x/δ_x`,
-//!   `k_y = F_y/δ_y` of the same case (the paper's secant reading);
+//! - the paper's secants ([`phase_curve`]): `k = |F| / |δ|` under the combined load,
+//!   `k_x = F_x/δ_x`, `k_y = F_y/δ_y` of the same case;
 //! - the tangent stiffness matrix dF/dδ (what a small vibration about the operating point sees:
 //!   the LPM gets its diagonal k_xx, k_yy, the off-diagonal is reported);
 //! - the load–deflection curve along F_op's direction over `load_range_n`: force, deflection
@@ -105,9 +105,9 @@ pub struct OperatingPoint {
     pub displacement_m: [f64; 2],
     /// Tangent dF/dδ, [[xx, xy], [yx, yy]] (N/m).
     pub tangent_n_per_m: [[f64; 2]; 2],
-    /// Eqs 31–32: √(F_x² + F_y²) / |δ| (N/m).
+    /// The secant √(F_x² + F_y²) / |δ| (N/m; [`phase_curve`]).
     pub eq31_n_per_m: f64,
-    /// Eqs 33–34: F_x/δ_x, F_y/δ_y of the same combined load (N/m); `None` (null) where the
+    /// F_x/δ_x, F_y/δ_y of the same combined load (N/m; [`phase_curve`]); `None` (null) where the
     /// operating force has no component along that axis (0/δ: no stiffness is defined there).
     pub eq33_34_n_per_m: [Option<f64>; 2],
 }
@@ -141,9 +141,10 @@ impl ModelCurves {
     }
 }
 
-/// A phase's results from the solved points in the order of [`load_sets`]; `tangent` is
-/// `Some` for models that have an exact tangent (analytical), else it is the finite difference
-/// of the probes.
+/// A phase's results from the solved points in the order of [`load_sets`]: the secant
+/// `|F|/|δ|` (Paper eq 31) with `|F| = √(F_x² + F_y²)` (Paper eq 32), `F_x/δ_x`, `F_y/δ_y`
+/// (Paper eqs 33–34), the tangent and the curve. The tangent is exact for the analytical models,
+/// the finite difference of the probes for the FE.
 pub fn phase_curve(
     b: &BearingSpec,
     name: &str,

@@ -21,7 +21,7 @@ pub fn contact_approach_m(q_n: f64, l_m: f64) -> f64 {
 }
 
 /// `K_n` (N/m^(10/9)) of a roller with two identical contacts: `Q = K_n δ^(10/9)`, δ (m) the
-/// roller's total normal approach.
+/// roller's total normal approach (Palmgren 1959, two contacts in series).
 pub fn roller_stiffness_coefficient(l_m: f64) -> f64 {
     let k_mm = ((1e3 * l_m).powf(0.8) / (2.0 * PALMGREN_C_MM_N)).powf(1.0 / 0.9); // N/mm^n
     k_mm * 1e3f64.powf(LINE_EXPONENT)

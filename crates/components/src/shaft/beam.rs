@@ -32,7 +32,7 @@ pub fn end_to_end_torsion_compliance(shaft: &ShaftSpec, m: &MaterialSpec) -> f64
 }
 
 /// Compliance between the load and react seats (rad per N·m): the segments strictly between
-/// them plus a third of each seat (see the module doc).
+/// them plus a third of each seat (Timoshenko & Goodier §104, `Σ T L_i / (G J_i)`; module doc).
 pub fn seat_to_seat_torsion_compliance(shaft: &ShaftSpec, m: &MaterialSpec) -> Option<f64> {
     let g = m.shear_modulus_pa();
     let ia = shaft
@@ -134,7 +134,8 @@ pub fn stepped_beam_bending(
 }
 
 /// Deflection of the stepped beam under `bending_force_n` spread uniformly over segment `seat`
-/// (its mean deflection), every bearing segment held as `support(segment name)` says.
+/// (its mean deflection), every bearing segment held as `support(segment name)` says. Elements:
+/// Przemieniecki 1968 §5.6 (module doc).
 pub fn stepped_beam_bending_at(
     shaft: &ShaftSpec,
     m: &MaterialSpec,

@@ -128,8 +128,9 @@ pub fn supported_model<'a>(
     Ok((m, load, react))
 }
 
-/// FE torsional stiffness of `shaft` (see the module doc); the bending cases of
-/// [`super::fe::shaft_fe`] come with it on the same factorization.
+/// FE torsional stiffness `k_t = T/θ` of `shaft` (Paper eq 29); the bending cases of
+/// [`super::fe::shaft_fe`] come with it on the same factorization. θ is the load seat's
+/// work-conjugate rotation, not Paper eq 30's `sin(δ/L)` (module doc).
 pub fn shaft_torsion(
     shaft: &ShaftSpec,
     mesh: &Mesh,

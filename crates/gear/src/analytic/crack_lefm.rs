@@ -48,7 +48,7 @@ use super::quadrature::GaussLegendre;
 use super::{require_finite, require_positive, AnalyticError, Result};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Tada's F_M(s): edge crack in a strip under pure bending, s = a/W in [0, 1).
+/// Tada et al. 2000 F_M(s): edge crack in a strip under pure bending, s = a/W in [0, 1).
 pub fn tada_bending(s: f64) -> f64 {
     let t = FRAC_PI_2 * s;
     tan_ratio(t) * (0.923 + 0.199 * (1.0 - t.sin()).powi(4)) / t.cos()
@@ -160,7 +160,8 @@ const ORDER: usize = 10;
 const PANELS: usize = 8;
 
 /// ΔC of [`CrackedSection`] under the unit tooth load `load` (module doc), with the modulus
-/// `e_prime_pa` (E' of the caller's plane stress / strain choice) and face width `face_width_m`.
+/// `e_prime_pa` (E' of the caller's plane stress / strain choice) and face width `face_width_m`:
+/// Paris' displacement formula on Tada's factors.
 pub fn crack_compliance(
     section: &CrackedSection,
     load: &LoadPoint,

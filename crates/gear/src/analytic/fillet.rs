@@ -55,7 +55,7 @@ pub fn sainsot_coefficients(h_fi: f64, theta_f: f64) -> SainsotCoefficients {
     }
 }
 
-/// δ_f / F in m/N (Sainsot et al. 2004 eq. 13). `e` is the modulus the caller chose (see
+/// δ_f / F in m/N (Sainsot et al. 2004 eq 13). `e` is the modulus the caller chose (see
 /// [`super::tooth::Modulus`]).
 pub fn fillet_foundation_compliance(
     u_f: f64,

@@ -27,23 +27,24 @@
 
 use super::{require_positive, Result};
 
-/// Effective modulus E* with 1/E* = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂ (Johnson, *Contact Mechanics*,
-/// 1985, eq. 4.22).
+/// Effective modulus E* with 1/E* = (1 − ν₁²)/E₁ + (1 − ν₂²)/E₂ (Johnson 1985 eq 4.22,
+/// *Contact Mechanics*).
 pub fn effective_modulus(e1: f64, nu1: f64, e2: f64, nu2: f64) -> Result<f64> {
     require_positive("youngs modulus 1", e1)?;
     require_positive("youngs modulus 2", e2)?;
     Ok(1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - nu2 * nu2) / e2))
 }
 
-/// Yang & Lin (1987) contact stiffness k_h = π b E* / 2 in N/m (= π E b / (4(1 − ν²)) for equal
+/// Yang & Lin 1987 contact stiffness k_h = π b E* / 2 in N/m (= π E b / (4(1 − ν²)) for equal
 /// materials).
 pub fn hertz_stiffness(e1: f64, nu1: f64, e2: f64, nu2: f64, face_width_m: f64) -> Result<f64> {
     require_positive("face width", face_width_m)?;
     Ok(std::f64::consts::PI * face_width_m * effective_modulus(e1, nu1, e2, nu2)? / 2.0)
 }
 
-/// Palmgren's steel line contact at normal force `force_n` on contact length `length_m`:
-/// returns (approach δ in m, secant stiffness F/δ, tangent stiffness dF/dδ = F/(0.9 δ)) in SI.
+/// Palmgren 1959 line contact of steel on steel at normal force `force_n` on contact length
+/// `length_m`: returns (approach δ in m, secant stiffness F/δ, tangent stiffness dF/dδ = F/(0.9 δ))
+/// in SI.
 pub fn palmgren_line_contact(force_n: f64, length_m: f64) -> Result<(f64, f64, f64)> {
     require_positive("force", force_n)?;
     require_positive("contact length", length_m)?;

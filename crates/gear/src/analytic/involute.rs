@@ -1,7 +1,7 @@
 //! Involute function and its inverse.
 //!
 //! inv α = tan α − α (e.g. ISO 21771:2007 §4.3; Litvin & Fuentes, *Gear Geometry and Applied
-//! Theory*, 2nd ed., eq. 10.3.7).
+//! Theory*, 2nd ed., eq 10.3.7).
 
 use super::{AnalyticError, Result};
 

@@ -176,7 +176,7 @@ fn tip_diameters(inp: &IsoInput, g: &PairGeometry) -> (f64, f64) {
     ))
 }
 
-/// ISO 6336-1 Method B (see the module documentation for every formula).
+/// ISO 6336-1:2019 §9, Method B (see the module documentation for every formula).
 pub fn iso6336_method_b(inp: &IsoInput) -> Result<IsoStiffness> {
     require_positive("normal_module_mm", inp.normal_module_mm)?;
     require_positive("face_width_mm", inp.face_width_mm)?;

@@ -1,7 +1,7 @@
 //! Mesh stiffness over a mesh cycle from the PEM tooth compliances: each pair is the series
 //! combination of the two teeth and the contact term, the pairs in contact act in parallel
-//! (the paper's eqs. 23–24 for spur and 27–28 for helical pairs; Tian 2004 eq. for k_t;
-//! Chen & Shao 2011).
+//! (the analytical counterpart of the FE cycle [`crate::fe::mesh_cycle::mesh_cycle`], which owns
+//! the paper's eqs 23–24 and 27–28; Tian 2004 for k_t; Chen & Shao 2011).
 //!
 //! Spur kinematics (ISO 21771:2007 §5; Litvin & Fuentes 2004 ch. 10): with T₁, T₂ the points of
 //! tangency of the line of action on the base circles, a contact point at distance s from T₁

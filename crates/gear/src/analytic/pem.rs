@@ -123,7 +123,7 @@ pub struct LoadPoint {
 
 /// Bending, shear and axial compliance (m/N) of a cantilever made of `segments`, loaded at
 /// `load`, per unit force. `loaded_side_limit` caps the half thickness on the loaded side (the
-/// crack model of [`super::crack`]); `None` for a healthy tooth.
+/// crack model of [`super::crack`]); `None` for a healthy tooth. Tian 2004's energies (module doc).
 pub fn beam_compliances(
     segments: &[Segment],
     load: &LoadPoint,

@@ -53,7 +53,8 @@ const ORDER: usize = 8;
 const PANELS: usize = 8;
 
 impl EdgeCrackWeightFunction {
-    /// The weight function that reproduces Y₀ (uniform) and Y₁ (σ₀(1 − x/a)) with M₂ = 3.
+    /// The weight function (Glinka & Shen 1991) that reproduces Y₀ (uniform) and Y₁ (σ₀(1 − x/a))
+    /// with M₂ = 3.
     pub fn from_references(y0: f64, y1: f64) -> Result<Self> {
         require_positive("Y0 (uniform-stress factor)", y0)?;
         require_positive("Y1 (linear-stress factor)", y1)?;

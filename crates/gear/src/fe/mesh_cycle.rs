@@ -1,5 +1,6 @@
-//! Mesh stiffness over the mesh cycle (paper eqs 23, 24, 27, 28) and, beyond the paper, with
-//! the load sharing solved from the influence coefficients.
+//! Mesh stiffness over the mesh cycle (Paper eqs 23–24 in [`mesh_cycle`], 27–28 in
+//! [`mesh_cycle_sliced`]) and, beyond the paper, with the load sharing solved from the influence
+//! coefficients.
 //!
 //! Contact points lie on the line of action T1T2 (length `a sin α_wt`), measured by `s` from
 //! T1, the tangent point on the pinion's base circle. The path of contact runs from
@@ -8,13 +9,13 @@
 //! [s_A, s_E]; a pair at `s` loads the pinion at roll angle `s/r_b1` and the wheel at
 //! `(T1T2 − s)/r_b2`.
 //!
-//! - Independent pairs (eqs 23–24, 27–28): each pair is pinion tooth, wheel tooth and contact
+//! - Independent pairs: each pair is pinion tooth, wheel tooth and contact
 //!   in series, `1/k_p = c_1(ξ_1) + c_2(ξ_2) + c_H`, the pairs in parallel, `K = Σ k_p`.
 //! - Load sharing: a load on one tooth also deflects its neighbours through the rim. With the
 //!   pair compliance matrix `C_pq = C¹_pq + C²_pq + δ_pq c_H` (influence coefficients of both
 //!   gears between the contact points of pairs p and q), compatibility of the mesh deflection
 //!   `C f = δ 1`, `Σ f = F` gives `K = 1ᵀ C⁻¹ 1`.
-//! - Helical pairs (paper eqs 27–28) by the slice model: the face width is cut into transverse
+//! - Helical pairs by the slice model: the face width is cut into transverse
 //!   slices, each a spur mesh of the transverse section whose contact points lag the front
 //!   face's by `z tan β_b` along the line of action (the contact line is inclined by the base
 //!   helix angle β_b in the plane of action); the slices add in parallel ([`mesh_cycle_sliced`]).
@@ -85,7 +86,7 @@ pub struct GearTeeth<'a> {
 pub struct CyclePoint {
     /// Pinion angle.
     pub pinion_angle_deg: f64,
-    /// Eqs 23–24 / 27–28: independent pairs in parallel.
+    /// Independent pairs in parallel ([`mesh_cycle`], [`mesh_cycle_sliced`]).
     pub k_n_per_m: f64,
     /// With load sharing through the rim.
     pub k_shared_n_per_m: f64,
@@ -171,7 +172,8 @@ pub fn face_slices(b: f64, beta_b: f64, n: usize) -> Result<Vec<Slice>, String> 
 }
 
 /// The mesh stiffness over one revolution of the pinion, `steps_per_pitch` samples per pitch,
-/// of a spur pair (one slice).
+/// of a spur pair (one slice): the pairs in contact in parallel, each pinion tooth, wheel tooth
+/// and contact in series (Paper eqs 23–24), and with load sharing (module doc).
 pub fn mesh_cycle(
     geom: &PairGeometry,
     pinion: &GearTeeth,
@@ -192,14 +194,13 @@ pub fn mesh_cycle(
     )
 }
 
-/// The mesh stiffness over one revolution of the pinion summed over transverse `slices`
-/// (the slice model of helical gears; a spur pair is one slice of lag 0 and weight 1, and then
-/// every value is bit-for-bit that of the spur cycle). Each slice is the transverse section's
+/// The mesh stiffness over one revolution of the pinion summed over transverse `slices` (the slice
+/// model of helical gears, Paper eqs 27–28; a spur pair is one slice of lag 0 and weight 1, and
+/// then every value is bit-for-bit that of the spur cycle). Each slice is the transverse section's
 /// spur mesh at its own lag, with the full-width compliances of the 2-D models (the section's
-/// stiffness per unit width times the slice width = weight × full-width stiffness); the slices
-/// are independent springs in parallel (no coupling across the face width). Load sharing is
-/// solved within each slice. `pairs_in_contact` counts the tooth pairs with any slice in
-/// contact.
+/// stiffness per unit width times the slice width = weight × full-width stiffness); the slices are
+/// independent springs in parallel (no coupling across the face width). Load sharing is solved
+/// within each slice. `pairs_in_contact` counts the tooth pairs with any slice in contact.
 pub fn mesh_cycle_sliced(
     geom: &PairGeometry,
     pinion: &GearTeeth,

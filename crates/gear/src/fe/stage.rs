@@ -1,6 +1,6 @@
 //! Mesh stiffness of one stage from the FE teeth of both gears (whole-gear 2-D models of
 //! `rig_gears.toml`), over one revolution of the pinion: the paper's independent pairs
-//! (eqs 23–24; 27–28 for helical) and the load sharing through the rims, with the contact term
+//! ([`super::mesh_cycle`]) and the load sharing through the rims, with the contact term
 //! of Yang & Lin (`k_h = π E b / (4 (1 − ν²))`, the one the potential-energy papers use) added
 //! once. A helical stage is the slice model on its whole transverse sections
 //! ([`super::mesh_cycle::mesh_cycle_sliced`]): values along the transverse line of action.
@@ -72,8 +72,8 @@ impl StageStiffness {
         )
     }
 
-    /// (mean, max, min) of the independent-pairs curve (eqs 23–24), or of the load-sharing
-    /// one: the integrated mean, and max and min of the samples.
+    /// (mean, max, min) of the independent-pairs curve ([`super::mesh_cycle`]), or of the
+    /// load-sharing one: the integrated mean, and max and min of the samples.
     pub fn stats(&self, shared: bool) -> (f64, f64, f64) {
         let v: Vec<f64> = self
             .cycle

@@ -210,7 +210,8 @@ pub fn solve_positions<'a>(
 }
 
 /// Solves all load positions with one factorization. `fixed` is the bore group (all DOFs
-/// fixed), `force_n` the total force per position (N).
+/// fixed), `force_n` the total force per position (N). `k = F/δ` with δ the section's rigid
+/// motion through the load point along the load (Paper eqs 25–26; module doc).
 #[allow(clippy::too_many_arguments)]
 pub fn tooth_stiffness(
     mesh: &Mesh,

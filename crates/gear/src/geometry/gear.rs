@@ -5,7 +5,7 @@
 //!   m_t = m_n / cos β              tan α_t = tan α_n / cos β        (ISO 21771 eqs 3, 5)
 //!   r   = z m_t / 2                r_b = r cos α_t                  (ISO 21771 eqs 8, 10)
 //!   tan β_b = tan β cos α_t        p_t = π m_t,  p_bt = p_t cos α_t (ISO 21771 eqs 15, 19)
-//!   s_n = m_n (π/2 + 2 x tan α_n)  s_t = s_n / cos β               (ISO 21771 eq. 39)
+//!   s_n = m_n (π/2 + 2 x tan α_n)  s_t = s_n / cos β               (ISO 21771 eq 39)
 //!   r_f = r + (x − h_fP*) m_n                                       (root from the cutter tip)
 //!   r_a = r + (h_aP* + x − k) m_n                                   (k: tip shortening coeff.)
 //!   s_y = 2 r_y (s_t / (2r) + inv α_t − inv α_y)                    (thickness at radius r_y)
@@ -211,7 +211,7 @@ impl Gear {
     }
 
     /// The smallest profile shift that avoids undercut with this rack,
-    /// `x_min = h_FfP* − z sin²α_t / (2 cos β)` (Niemann/Winter Bd. II eq. 21.5/3; for a sharp
+    /// `x_min = h_FfP* − z sin²α_t / (2 cos β)` (Niemann & Winter II eq 21.5/3; for a sharp
     /// rack with h_aP* = 1: `1 − z sin²α/2`). `h_FfP*` is the depth of the cutter's straight
     /// flank ([`BasicRack::straight_flank_depth`]).
     pub fn min_profile_shift(&self) -> f64 {

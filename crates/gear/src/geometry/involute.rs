@@ -1,7 +1,7 @@
 //! The involute function, its inverse, and the involute of a circle in polar form.
 //!
 //! ```text
-//!   inv α = tan α − α                    (ISO 21771 §4.3, Niemann/Winter Bd. II eq. 21.4)
+//!   inv α = tan α − α                    (ISO 21771 §4.3, Niemann/Winter Bd. II eq 21.4)
 //!
 //!   point of an involute of base radius r_b at radius r_y (r_y ≥ r_b):
 //!     cos α_y = r_b / r_y,   polar angle  θ(r_y) = θ_b − inv α_y   (θ_b: angle of the cusp)

@@ -3,8 +3,8 @@
 //!
 //! ```text
 //!   a = (z1 + z2) m_t / 2                               reference centre distance
-//!   inv α_wt = inv α_t + 2 tan α_n (x1 + x2)/(z1 + z2)   zero backlash   (ISO 21771 eq. 63)
-//!   a_w = a cos α_t / cos α_wt                                           (ISO 21771 eq. 60)
+//!   inv α_wt = inv α_t + 2 tan α_n (x1 + x2)/(z1 + z2)   zero backlash   (ISO 21771 eq 63)
+//!   a_w = a cos α_t / cos α_wt                                           (ISO 21771 eq 60)
 //!
 //!        T1                A            C          E               T2     line of action
 //!        o-----------------|============+==========|----------------o     T1T2 = a_w sin α_wt
@@ -22,7 +22,7 @@
 //! equal, the classic criterion behind the DIN 3992 recommendations (Niemann/Winter Bd. II
 //! §21.4). For the rig's ratios (u = 1.06) it lands close to an equal split.
 //!
-//! Tip clearance: `c = a_w − r_a,i − r_f,j` must be at least `c* m_n` (ISO 21771 eq. 72,
+//! Tip clearance: `c = a_w − r_a,i − r_f,j` must be at least `c* m_n` (ISO 21771 eq 72,
 //! c* = 0.25 for ISO 53 A); with positive shift the nominal tips violate it, and the tip of gear
 //! i is reduced to `a_w − r_f,j − c* m_n` (tip shortening, reported in [`GearPair::tip_reduction`]).
 

@@ -131,6 +131,8 @@ fn effective(sys: &DynSystem, c: &Coef) -> Vec<f64> {
 }
 
 impl Newmark {
+    /// The stepper for step `h` (s): average acceleration, β = ¼, γ = ½ (Newmark 1959), with the
+    /// effective matrix factored once and the mesh springs as a low-rank update (module docs).
     pub fn new(sys: &DynSystem, h: f64) -> Result<Newmark, LpmError> {
         let n = sys.n;
         let c = Coef::new(h);
@@ -194,7 +196,8 @@ impl Newmark {
         })
     }
 
-    /// Advance `st` by one step.
+    /// Advance `st` by one step of `M ẍ + C ẋ + K x = F(t)` (Paper eqs 1–2; the mesh forces are
+    /// the nonlinear part of `K x`).
     pub fn step(&mut self, sys: &DynSystem, st: &mut State) -> Result<(), LpmError> {
         let (n, m) = (self.n, self.m);
         let t1 = (st.step + 1) as f64 * self.h;
