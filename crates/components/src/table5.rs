@@ -1,15 +1,25 @@
-//! Our bearing stiffnesses beside the paper's Table 5, for the report (`components.json`
-//! `table5_comparison`, and the crate README): per bearing the FE tangent k_x, k_y at the
-//! operating reaction (the bearing alone), the LPM's support spring (in series with the shaft
-//! and the housing), the paper's eq 31 secant and eqs 33–34 of the same FE case, the analytical
-//! models' tangents, and the ratios to Table 5. Two facts about Table 5 itself are computed,
-//! not asserted: k_y/k_x of every bearing (1.0502 for all four), and whether the larger bearing
-//! of each type (NJ 308 vs NJ 306, 33210 vs 33208) is the stiffer.
+//! Compares our bearing stiffnesses with the paper's Table 5 (`components.json`
+//! `table5_comparison`, read by the report).
+//!
+//! For every bearing of the components file that gives `paper_table5_n_per_m` (the paper's k_x,
+//! k_y of that bearing type), it sets side by side:
+//! - ours, from the bearing's LPM model ([`crate::run::BearingRun::lpm_model`]: the FE contact
+//!   model when it ran, else Palmgren / Harris), mean of the two roller phases at the operating
+//!   reaction: the tangent k_xx, k_yy of the bearing alone; the support spring the LPM gets (in
+//!   series with the shaft's bending and the housing); the paper's own definitions on the same
+//!   load case, the secant of Paper eqs 31–32 and F_x/δ_x, F_y/δ_y of Paper eqs 33–34
+//!   ([`crate::bearing::phase_curve`]); the analytical models' tangents;
+//! - the paper's Table 5 k_x, k_y, its k_y/k_x, and the ratios of ours to it;
+//! - per bearing type (NJ 306 / NJ 308, 33208 / 33210), whether the larger bearing is the stiffer,
+//!   in ours and in Table 5.
+//!
+//! Nothing is asserted here: the facts about Table 5 (k_y/k_x = 1.0502 for all four, the larger
+//! bearing the softer) are computed and reported (`docs/results/table5.md`).
 
 use crate::run::ComponentsRun;
 use serde_json::{json, Value};
 
-/// The comparison document.
+/// The comparison of the module doc, as JSON (`what`, `bearings`, `size_order`).
 pub fn comparison(r: &ComponentsRun) -> Value {
     let mut rows = Vec::new();
     for b in &r.bearings {

@@ -1,4 +1,4 @@
-//! Property audit of the analytical bearing models (`bearing::distribution`, `palmgren`,
+//! Properties of the analytical bearing models (`bearing::distribution`, `palmgren`,
 //! `iso16281`, the `BearingSpec` → `RollerSet` path of `bearing/mod.rs`, `support`).
 //!
 //! Source: the models' own defining equations (Harris & Kotzalas, *Essential Concepts of Bearing
@@ -29,16 +29,7 @@
 //! - impossible inputs (NaN or infinite force, non-positive radial force, zero rollers, NaN or
 //!   non-positive K_n or exponent, NaN clearance, …) are errors that name the bearing.
 //!
-//! What this audit found (2026-12-14), each case kept below: `solve_force` returned residuals up
-//! to 1.3e-8 |F| (its line search on Π stalls at Π's round-off; 1 624 of 13 500 pipeline-variant
-//! solves beyond the bound above) and failed to converge on 1 037 valid ones (light loads on
-//! tapered sets, interference, a ring sliding along its clearance to a second roller); `solve`
-//! failed on light loads with an interference or 100 µm clearance, and at a phase not symmetric
-//! about the load line returned a guided ring's point (NJ 306: 7.9 % of F left unbalanced
-//! across the load); the ISO-profiled set carried 15 % of a 500 N preload (0 of 1 N); a tapered
-//! set's clearance had no effect without a preload; a cylindrical bearing's preload was ignored;
-//! eqs 33–34 gave NaN for an operating force on an axis; invalid roller sets ran the solvers to
-//! their iteration limit.
+//! Each case a past version got wrong is kept below (`CHANGELOG.md`).
 
 mod common;
 use gearfe_components::bearing::distribution::{preload_axial_approach, RollerSet, VecPoint};

@@ -296,12 +296,7 @@ fn crack_effect_is_mesh_independent() {
 
 /// FE against the cracked PEM (same q and υ, each measured from its own model's root surface).
 ///
-/// Measured k/k_healthy at the lowest / highest load position (r = 41.4 / 49.0 mm):
-///
-/// | q (mm) | 0.5 | 1 | 2 | 4 | 6 |
-/// |---|---|---|---|---|---|
-/// | FE | 0.983 / 0.979 | 0.950 / 0.941 | 0.870 / 0.855 | 0.703 / 0.699 | 0.556 / 0.579 |
-/// | PEM | 0.991 / 0.984 | 0.980 / 0.961 | 0.958 / 0.901 | 0.902 / 0.730 | 0.825 / 0.505 |
+/// Measured values: `docs/results/cracked_tooth.md`.
 ///
 /// Asserted:
 /// - monotonic in depth at every position, FE and PEM;
@@ -417,39 +412,12 @@ fn cracked_fe_against_the_cracked_potential_energy_model() {
 /// the chord through the 30° tangent points, ISO 6336-3's critical section s_Fn; the mouth is
 /// geometry of the generated fillet, not an FE result). a/W = 0.033 … 0.393.
 ///
-/// Measured k/k_healthy at the lowest / highest load position (r = 41.4 / 49.0 mm), each model
-/// against its own healthy value (the healthy FE is 14–17 % stiffer than the healthy profile PEM,
-/// profile_pem_fe.rs):
+/// Asserted: within 15 % up to 2 mm; the model's ratio strictly falling with depth at every
+/// position; and the gap's pattern: ΔC_FE/ΔC_model > 1 everywhere, falling with depth at every
+/// position and lower at the highest position than at the lowest, the model's loss
+/// highest/lowest > 1.5 (the FE's is within ±25 % of 1, previous test).
 ///
-/// | q (mm) | 0.5 | 1 | 2 | 4 | 6 |
-/// |---|---|---|---|---|---|
-/// | FE | 0.983 / 0.979 | 0.950 / 0.941 | 0.870 / 0.855 | 0.703 / 0.699 | 0.556 / 0.579 |
-/// | profile PEM + LEFM section | 0.999 / 0.995 | 0.994 / 0.982 | 0.977 / 0.937 | 0.914 / 0.798 | 0.822 / 0.627 |
-/// | worst \|ratio FE / ratio model − 1\| | 1.7 % | 4.5 % | 10.9 % | 23.1 % | 32.4 % |
-/// | ΔC_FE / ΔC_model, lowest / highest | 10.1 / 4.0 | 7.4 / 3.1 | 5.4 / 2.2 | 3.8 / 1.5 | 3.2 / 1.07 |
-///
-/// All five depths are within half the tooth thickness (`depth_to_centre_line_m` = 7.64 mm), but
-/// the model reaches issue 4's 15 % only up to q = 2 mm, no further than the limiting-line PEM
-/// (22 % / 33 % at 4 / 6 mm there). Asserted: within 15 % up to 2 mm; the model's ratio strictly
-/// falling with depth at every position; and the gap's pattern: ΔC_FE/ΔC_model > 1 everywhere,
-/// falling with depth at every position and lower at the highest position than at the lowest, the
-/// model's loss highest/lowest > 1.5 (the FE's is within ±25 % of 1, previous test). A section at
-/// the root circle instead (W = S_f = 13.6 mm) was tried afterwards and is further off
-/// (ΔC_FE/ΔC 2.3–12); so is Sainsot's foundation term with the root narrowed to the ligament
-/// (S_f − q sin υ), alone or with the limiting line or this strip: all put the loss at the tip
-/// (q = 4 mm, lowest position: 0.955, 0.866, 0.877 against the FE's 0.703). The FE crack adds
-/// more compliance than the strip at every
-/// position and depth, most at the lowest position and for the shortest cracks (ΔC_FE/ΔC_model
-/// falls with depth and from the lowest to the highest position): (i) the mouth sits in the
-/// fillet's notch stress, ISO 6336-3's Y_S times the nominal 6M/(bW²) the strip sees (typically
-/// 1.5–2.2 for such teeth; not computed here), which matters most while the crack is short
-/// against the fillet radius (ΔC ∝ K²);
-/// (ii) the section moment at the lowest position is small (the load line crosses the centre
-/// line 1.4 mm above the section), so the strip's loss is mostly mode II there (73–78 %) and
-/// grows towards the tip (loss highest/lowest 2.1–3.1), while the FE loss is uniform: the FE
-/// crack runs down into the body (its tip below the root circle from q ≈ 1.1 mm), where the
-/// tooth's foundation stresses (Sainsot's term, 42–73 % of the compliance) open it for any load
-/// position — no beam-section model carries that.
+/// Measured values and what they say: `docs/results/cracked_tooth.md`.
 #[test]
 fn cracked_fe_against_the_fracture_mechanics_crack_model() {
     let (_, cracked) = runs();

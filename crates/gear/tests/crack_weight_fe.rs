@@ -160,44 +160,14 @@ fn the_uncracked_field_on_the_crack_line_is_mesh_independent() {
 /// and the five depths, C₀ the closed model's compliance (each model against the same healthy
 /// tooth). Body: the half-plane, fixed before the comparison: the crack line runs from the
 /// mouth through the tooth root into the gear body (it never meets the opposite fillet) and
-/// leaves the root circle 61.8 mm from the mouth (`chord_to_circle`), so a/W ≤ 0.1 along it. Measured (lowest / highest position,
-/// r = 41.4 / 49.0 mm):
-///
-/// | q (mm) | 0.5 | 1 | 2 | 4 | 6 |
-/// |---|---|---|---|---|---|
-/// | FE | 0.983 / 0.979 | 0.950 / 0.941 | 0.870 / 0.855 | 0.703 / 0.699 | 0.556 / 0.579 |
-/// | weight function, half-plane | 0.974 / 0.976 | 0.927 / 0.932 | 0.838 / 0.843 | 0.703 / 0.730 | 0.622 / 0.676 |
-/// | FE / model | 1.009 / 1.003 | 1.025 / 1.010 | 1.038 / 1.014 | 1.001 / 0.958 | 0.893 / 0.857 |
-/// | worst \|FE/model − 1\| (17 positions) | 0.9 % | 2.5 % | 3.8 % | 4.2 % | 14.6 % |
-/// | ΔC_FE/ΔC_model, work-conjugate | 0.88–0.89 | 0.86–0.88 | 0.91–0.93 | 1.13–1.16 | 1.43–1.52 |
-/// | ΔC_FE/ΔC_model, section measure | 0.66–0.88 | 0.67–0.86 | 0.77–0.91 | 1.00–1.16 | 1.32–1.52 |
-/// | worst, strip W = 15.3 mm (2 x_mouth / sin υ) | 0.8 % | 2.2 % | 3.9 % | 7.8 % | 17.9 % |
-/// | worst, strip W = 61.8 mm (body chord) | 0.8 % | 1.9 % | 2.0 % | 8.3 % | 19.7 % |
-///
-/// (The strip-factor LEFM of `crack_fe.rs` on the nominal section stress: 1.7 / 4.5 / 10.9 /
-/// 23.1 / 32.4 %.) Within issue 4's 15 % at every depth up to q = 6 mm (0.79 of the depth to
-/// the centre line), and the model's loss is as uniform over the positions as the FE's (loss
-/// highest/lowest 0.86–0.97 against the FE's 0.95–1.21; the strip LEFM's 2.1–3.1): the uncracked
-/// field holds the fillet's notch stress and the body's stress under the root, which the nominal
-/// strip missed. What remains: the FE releases 7–14 % less energy than the model for short cracks
-/// (work-conjugate ΔC, Castigliano's exact measure; the section fit is lower still at the lowest
-/// position, whose section is only 2 mm above the mouth) and up to 1.5× more at 6 mm. The deep
-/// crack's excess is the finite ligament the half-plane ignores: with the crack past 3/4 of the
-/// way to the centre line the uncracked σ_nn at the tip is compressive (the tooth's bending
-/// neutral line) and the tooth's remaining ligament, not a half-plane, carries the moment; the
-/// strip at the tooth's width along the crack line (15.3 mm) overshoots instead (k/k₀ 0.47–0.55
-/// at 6 mm), so the truth lies between the two bodies. The short cracks' deficit is not the
-/// mesh: q = 0.5 and 6 mm meshed at refine 0.5 (3× the nodes, made with gmsh for this check and
-/// not committed) change both ΔC by < 0.4 % (work/model 0.892 → 0.895 at the lowest position,
-/// 0.5 mm). Candidates, not tested: the crack's 75° (not 90°) to the fillet surface at the mouth
-/// (an inclined edge crack has a lower K_I than the normal one the weight function is), the
-/// curved free surface, and the M₂ = 3 form itself (1.6–3.3 % in K against Glinka & Shen's
-/// half-plane coefficients, `weight_function.rs`).
+/// leaves the root circle 61.8 mm from the mouth (`chord_to_circle`), so a/W ≤ 0.1 along it.
 ///
 /// Asserted: worst |FE/model − 1| < 15 % at every depth and < 6 % up to q = 4 mm; the model
 /// strictly falling with depth at every position; its loss highest/lowest within ±25 % of 1; the
 /// work-conjugate ΔC_FE/ΔC_model in [0.8, 1.6] everywhere and rising with depth from q = 1 mm
 /// at every position.
+///
+/// Measured values and what they say: `docs/results/cracked_tooth.md`.
 #[test]
 fn cracked_fe_against_the_weight_function_crack_model() {
     let r = runs();

@@ -208,9 +208,9 @@ impl RollerSet {
         for _ in 0..500 {
             let Pot { pi, g, h, .. } = p;
             res = (g[0] * g[0] + g[1] * g[1]).sqrt();
-            // Converged: the residual at 1e-10 of the force (the audit asks ≤ 1e-9; it was
-            // 1e-8, and 1e-6 where the line search stalled), or at the force's own round-off
-            // floor where the rollers carry far more than |F| (an interference, a preload).
+            // Converged: the residual at 1e-10 of the force (tests/bearing_properties.rs asks
+            // ≤ 1e-9), or at the force's own round-off floor where the rollers carry far more
+            // than |F| (an interference, a preload).
             if res <= 1e-10 * fmag + p.floor {
                 return Ok(VecPoint {
                     force_n: force,

@@ -170,8 +170,7 @@ pub fn phase_curve(
         displacement_m: d,
         tangent_n_per_m: kop,
         eq31_n_per_m: m / dmag,
-        // F_i / δ_i, undefined for an axis the force has no component on: an operating force
-        // along y gave k_x = 0/0 = NaN (or 0/1e-20 = 0), written to the Table 5 comparison.
+        // F_i / δ_i, undefined (None) for an axis the force has no component on.
         eq33_34_n_per_m: [0, 1].map(|i| {
             let k = op.force_n[i] / d[i];
             (op.force_n[i] != 0.0 && k.is_finite()).then_some(k)

@@ -1,8 +1,13 @@
 //! Analytical stiffness models: potential-energy method, cracked tooth, ISO 6336-1, Hertz.
 //!
-//! These models are independent of the FE side (`crate::fe`) and of `crate::geometry`: they take
-//! plain numbers (module, teeth, pressure angle, profile shift, radii, face width, E, ν) so that
-//! the FE results of issue 4 can be validated against them. SI units throughout (m, N, N/m, Pa);
+//! They are independent of the FE side (`crate::fe`), so that the FE results can be validated
+//! against them. The models themselves ([`pem`], [`fillet`], [`hertz`], [`iso6336`], [`mesh`],
+//! [`crack`], [`crack_lefm`], [`crack_field`], [`weight_function`]) take plain numbers (module,
+//! teeth, pressure angle, profile shift, radii, face width, E, ν) and do not use
+//! `crate::geometry`. Three entry points do read it: [`tooth::SpurToothInput::of_pipeline`] and
+//! [`rig::rig_stages`] take their numbers from the gear file (`geometry::config::GearPipeline`),
+//! and [`profile_pem::TabulatedTooth::from_profile`] tabulates the generated tooth profile
+//! (`geometry::profile`), the one model that is not on the classical involute. SI units throughout (m, N, N/m, Pa);
 //! N/(mm·µm) only in [`iso6336`], where ISO's printed values are compared. See `README.md` in this
 //! folder for the rig table and the assumptions behind it.
 
