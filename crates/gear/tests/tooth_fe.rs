@@ -43,19 +43,9 @@ fn ks(t: &ToothStiffness) -> Vec<f64> {
 /// The PEM tooth (bending, shear, axial compression and Sainsot's fillet foundation, plane
 /// strain modulus) at the same load radii, against the FE section deflection.
 ///
-/// Measured: FE/PEM = 1.21 at the root rising to 1.35 at the tip — the FE tooth is stiffer.
-/// Issue 4 asks for 15 %; that is NOT reached yet and is an open item. The pattern points at
-/// the beam part of the PEM rather than its body term: the gap is smallest at the root, where
-/// Sainsot's fillet-foundation term is 75 % of the PEM compliance, and largest at the tip, where
-/// bending dominates. The PEM's beam starts at the base circle with a straight extension to the
-/// root at the base half-thickness, while the FE tooth has the true trochoidal fillet of this
-/// positively shifted tooth (x = 0.466), much thicker at the root: a stiffer cantilever, the more
-/// so the longer the lever. The PEM on the generated fillet profile (profile_pem_fe.rs) confirms
-/// it: FE/PEM becomes a flat 1.14–1.17, and split at the root section the rest is shared by the
-/// body term (Sainsot 12–19 % softer than the FE body) and the beam integrals (7–17 % softer than
-/// the FE tooth above the root, most at the low, shear-dominated positions).
-/// The test guards the present agreement (within 40 %, and FE stiffer everywhere, with the gap
-/// growing towards the tip as bending takes over) so a regression shows.
+/// Asserted (a regression guard): within 40 %, the FE stiffer everywhere, the gap growing
+/// towards the tip as bending takes over. Measured 1.21 at the root to 1.35 at the tip; why,
+/// and where the gap goes on the generated profile: `docs/results/fe_stiffness.md`.
 #[test]
 fn single_tooth_deflection_matches_the_potential_energy_method() {
     let p = pipeline();
