@@ -194,7 +194,7 @@ fn function_doc(crates: &BTreeMap<String, PathBuf>, function: &str) -> Result<St
         } else if l.starts_with('}') {
             current_impl = None;
         }
-        if declared_fn(l) != Some(name) {
+        if declared_fn(l) != Some(*name) {
             continue;
         }
         let in_place = match ty.first() {

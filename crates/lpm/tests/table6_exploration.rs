@@ -1,6 +1,7 @@
 //! Systematic exploration of the readings of Tables 1–5 that NOTES.md lists as suspects, scored by
 //! the maximum relative error against Table 6's simulated column (modes 2–12; a mode a value was
-//! fitted to is excluded). Run with `--nocapture` to see the table; the README keeps the result.
+//! fitted to is excluded). Run with `--nocapture` to see the table; `docs/results/table6.md`
+//! keeps the result.
 
 use gearfe_lpm::pipeline::{InertiaRule, LeverRadius, Pipeline};
 use gearfe_lpm::solve_model;

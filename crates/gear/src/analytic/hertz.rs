@@ -22,7 +22,7 @@
 //! [`palmgren_line_contact`] gives the empirical, load-dependent alternative for steel
 //! (Palmgren, *Ball and Roller Bearing Engineering*, 3rd ed., 1959; Harris & Kotzalas, *Rolling
 //! Bearing Analysis*, 5th ed., eq. for roller–raceway line contact):
-//! δ [mm] = 3.84·10⁻⁵ F^0.9 / l^0.8 with F in N and l in mm — used for the torque sweep, where
+//! δ (mm) = 3.84·10⁻⁵ F^0.9 / l^0.8 with F in N and l in mm — used for the torque sweep, where
 //! the paper's 1 N·m makes the contact much softer than Yang & Lin's constant.
 
 use super::{require_positive, Result};
