@@ -13,9 +13,17 @@
 //!
 //! A failure names the row.
 
-use gearfe_e2e::root;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+
+/// The repository's root folder (this test's own, not `gearfe_e2e::root`'s, so that it is the
+/// checkout being tested even where the library was built in another one).
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ sits in the repository")
+        .to_path_buf()
+}
 
 /// One row of the map's tables.
 struct Row {
