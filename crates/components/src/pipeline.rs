@@ -80,7 +80,8 @@ pub struct Segment {
 pub struct ShaftSpec {
     /// The name of the shaft in the LPM pipeline (`shafts[].name`).
     pub name: String,
-    /// The `.msh` file (relative to the pipeline file), generated from [`ShaftSpec::geo`].
+    /// The `.msh` file (relative to the pipeline file), generated from
+    /// [`crate::shaft::geo::shaft_geo`].
     pub mesh: String,
     /// Target element size of the mesh (m).
     pub mesh_size_m: f64,

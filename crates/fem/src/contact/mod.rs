@@ -14,7 +14,7 @@
 //! node). The compliance `C = B X` (n_c × n_c, SPD when every body is supported) turns the
 //! problem into the small LCP `g = g_f + C λ ≥ 0, λ ≥ 0, λ·g = 0`, g_f = g0 + B u0, solved by
 //! an active-set iteration (remove the contacts with λ < 0, else add the penetrating ones; each
-//! step a dense Cholesky of C_AA, [`active_set`]). The full field is then `u0 + X λ`.
+//! step a dense Cholesky of C_AA, `active_set`). The full field is then `u0 + X λ`.
 //! Every body must be held without the contact (e.g. displacement control of a pressed body):
 //! a floating body makes K singular and [`crate::factorize`] reports it.
 //!
@@ -28,7 +28,7 @@
 //! is solved through the Schur complement of C_AA, t = 0 in the directions no active contact
 //! fixes (a roller with no or one active contact, whose tangential position a cage would keep)
 //! and a load with a component there moving the bodies until a contact closes
-//! ([`active_set`]).
+//! (`active_set`).
 //! The held point's reaction is then zero up to round-off: the rigid motion is exact for the
 //! frictionless, radially acting contacts of round bodies.
 //!
@@ -37,7 +37,7 @@
 //! test: on two blocks pressed through a flat non-matching interface (tests/contact_patch.rs)
 //! the nodal pressures scatter by 4.05 % rms, 12.7 % worst, and the total force is 1.1e-4 off.
 //! [`ContactFormulation::Mortar`] replaces each row by the slave node's weighted gap
-//! (segment-to-segment, [`mortar`]; Puso & Laursen 2004, Wriggers 2006 ch. 8): the same blocks
+//! (segment-to-segment, `mortar`; Puso & Laursen 2004, Wriggers 2006 ch. 8): the same blocks
 //! then carry the uniform pressure to round-off (1.5e-13 worst, total force 2e-16). Every row
 //! is a list of (node, coefficient) pairs, so the condensation, the active set and the
 //! floating bodies' G (the rigid translation's effect on the row: the sum of its coefficients
@@ -114,7 +114,7 @@ impl Default for ContactSettings {
 
 /// One potential contact: a slave node and its master projection (node-to-segment), or its
 /// weighted gap over its slave segments (mortar: gap, normal and force are then the weighted
-/// means of [`mortar`]).
+/// means of `mortar`).
 #[derive(Clone, Debug)]
 pub struct ContactPoint {
     /// Slave node index.
