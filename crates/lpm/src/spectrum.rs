@@ -48,7 +48,8 @@ impl Window {
         }
     }
 
-    /// The `n` periodic window coefficients.
+    /// The `n` periodic window coefficients: Hann `½ − ½ cos(2πn/N)`, the five-term flat-top of
+    /// ISO 18431-2 (MATLAB's `flattopwin`).
     pub fn coefficients(self, n: usize) -> Vec<f64> {
         let a: &[f64] = match self {
             Window::Rectangular => &[1.0],
