@@ -108,7 +108,14 @@ fn module_file(src: &Path, path: &[&str]) -> Option<PathBuf> {
 /// The name a line declares as a function (`pub(crate) const fn name<…>(`), if it does.
 fn declared_fn(line: &str) -> Option<&str> {
     let mut s = line.trim_start();
-    for prefix in ["pub(crate) ", "pub(super) ", "pub ", "const ", "async ", "unsafe "] {
+    for prefix in [
+        "pub(crate) ",
+        "pub(super) ",
+        "pub ",
+        "const ",
+        "async ",
+        "unsafe ",
+    ] {
         s = s.strip_prefix(prefix).unwrap_or(s);
     }
     let rest = s.strip_prefix("fn ")?;
@@ -157,7 +164,10 @@ fn doc_above(lines: &[&str], at: usize) -> String {
         }
     }
     doc.reverse();
-    doc.join(" ").split_whitespace().collect::<Vec<_>>().join(" ")
+    doc.join(" ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// Whether `text` holds `tag` as a whole: not followed by a digit (`Paper eq 3` is not in
@@ -256,14 +266,22 @@ fn every_row_of_the_equation_map_resolves() {
     let path = root().join("docs/equations.md");
     let map = std::fs::read_to_string(&path).expect("docs/equations.md");
     let rows = rows(&map);
-    assert!(rows.len() > 30, "only {} rows in {}", rows.len(), path.display());
+    assert!(
+        rows.len() > 30,
+        "only {} rows in {}",
+        rows.len(),
+        path.display()
+    );
     let crates = crates();
     let mut errors = Vec::new();
     let mut owner: BTreeMap<u32, usize> = BTreeMap::new();
     let mut tags: BTreeMap<&str, usize> = BTreeMap::new();
     for r in &rows {
         let mut fail = |why: String| {
-            errors.push(format!("docs/equations.md:{}: {}\n    {}", r.line, why, r.text))
+            errors.push(format!(
+                "docs/equations.md:{}: {}\n    {}",
+                r.line, why, r.text
+            ))
         };
         if let Some(first) = tags.insert(&r.tag, r.line) {
             fail(format!("tag `{}` has a row already (line {first})", r.tag));
@@ -316,7 +334,10 @@ fn the_checker_reads_what_it_should() {
     assert_eq!(paper_equations("Paper eq 4"), Some(vec![4]));
     assert_eq!(impl_type("impl<'a> Foo<'a> {"), Some("Foo"));
     assert_eq!(impl_type("impl std::fmt::Display for Bar {"), Some("Bar"));
-    assert_eq!(declared_fn("    pub(crate) fn from_twists("), Some("from_twists"));
+    assert_eq!(
+        declared_fn("    pub(crate) fn from_twists("),
+        Some("from_twists")
+    );
     assert_eq!(
         code_spans("`a.rs::x`, `b.rs::y`"),
         vec!["a.rs::x".to_string(), "b.rs::y".to_string()]
