@@ -104,6 +104,7 @@ pub fn level_refine(level: &str) -> Result<f64, String> {
 
 /// Runs the stage and writes `stiffness.json`.
 pub fn run(args: Args) -> Result<(), String> {
+    super::run::meshes::ensure_for_stiffness(&args.gears, &args.stage, &args.level)?;
     let p = GearPipeline::load(&args.gears).map_err(|e| e.to_string())?;
     let dir = args
         .gears

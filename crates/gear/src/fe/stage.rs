@@ -11,7 +11,6 @@ use super::mesh_cycle::{
 use super::rig::tooth_of_mesh;
 use super::tooth::ToothStiffness;
 use crate::geometry::config::{GearPipeline, MeshConfig};
-use crate::geometry::geo::Teeth;
 use serde::Serialize;
 use std::path::Path;
 
@@ -104,15 +103,7 @@ pub fn model_mesh<'a>(
 ) -> Result<&'a MeshConfig, String> {
     p.mesh
         .iter()
-        .find(|m| {
-            m.stage == stage
-                && m.gear == g
-                && m.dim == 2
-                && m.teeth == Teeth::Whole
-                && m.refine == refine
-                && m.strip_width_m.is_none()
-                && m.crack_depth_m.is_none()
-        })
+        .find(|m| m.is_model_of(stage, g, refine))
         .ok_or_else(|| {
             format!(
                 "rig_gears.toml has no whole-gear 2-D mesh (refine = {refine}) for gear {g} of {stage}"

@@ -1,6 +1,10 @@
 //! The gear pipeline file (`meshes/gears/rig_gears.toml`): the rig's gear data, the assumptions
 //! the paper leaves out, and the list of meshes to generate. Physical numbers live there, not in
 //! code; [`generate`] writes every `.geo` and (when gmsh is installed) every `.msh` it lists.
+//!
+//! A gear file may leave out everything but a stage's gear data and the `[fe]` material: the
+//! whole-gear meshes of every gear and level, the positions, strips, section and slices then
+//! follow from the module (`defaults.toml`, [`defaults`]); entries in the file win.
 
 use super::contact_line::HelicalSlicing;
 use super::crack::{CrackSpec, RootCrackGeometry};
@@ -15,28 +19,24 @@ use super::rack::BasicRack;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
-/// The whole file.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The whole file, every default filled in ([`defaults`]).
+#[derive(Clone, Debug)]
 pub struct GearPipeline {
     /// Basic rack of all gears.
     pub rack: BasicRack,
     /// Gear stages (pairs).
     pub stage: Vec<StageConfig>,
-    /// Meshes to generate.
-    #[serde(default)]
+    /// Meshes to generate: the file's, then the default whole-gear 2-D mesh of every gear and
+    /// level the file has none for.
     pub mesh: Vec<MeshConfig>,
     /// Material and settings of the FE stiffness runs on those meshes.
-    #[serde(default)]
     pub fe: Option<crate::fe::config::FeConfig>,
     /// The tooth-root crack of the meshes that have a `crack_depth_m`.
-    #[serde(default)]
     pub crack: Option<CrackSpec>,
 }
 
-/// One gear pair.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// One gear pair (the entries a file leaves out are defaulted from the module, [`defaults`]).
+#[derive(Clone, Debug)]
 pub struct StageConfig {
     /// Name used by the meshes (`stage1`).
     pub name: String,
@@ -52,22 +52,21 @@ pub struct StageConfig {
     pub centre_distance_m: f64,
     /// Face width (m).
     pub face_width_m: f64,
-    /// Split of the profile-shift sum.
+    /// Split of the profile-shift sum (default: balanced sliding).
     pub shift_split: ShiftSplit,
-    /// Minimum tip clearance coefficient c*.
+    /// Minimum tip clearance coefficient c* (default 0.25).
     pub min_tip_clearance: f64,
     /// Bore radius of pinion and wheel (m).
     pub bore_radius_m: [f64; 2],
-    /// Number of contact positions along the path of contact.
+    /// Number of contact positions along the path of contact (default 17 spur, 16 helical).
     pub positions: usize,
-    /// Width of the load strips along the profile (m).
+    /// Width of the load strips along the profile (m; default 0.04 m_n).
     pub strip_width_m: f64,
     /// Overrides `[fe]`'s `section_exclusion_m` for this stage's teeth (it scales with the
-    /// tooth, i.e. with the module).
-    #[serde(default)]
+    /// tooth, i.e. with the module; default 0.4 m_n where `[fe]` gives none).
     pub section_exclusion_m: Option<f64>,
-    /// Transverse slices of the face width in the helical slice model (required for β ≠ 0).
-    #[serde(default)]
+    /// Transverse slices of the face width in the helical slice model (default: slices of
+    /// 0.2 m_n; `None` for spur).
     pub face_slices: Option<usize>,
 }
 
@@ -89,8 +88,9 @@ pub struct MeshConfig {
     pub teeth: Teeth,
     /// Element sizes (m) at `refine = 1`.
     pub sizes: MeshSizes,
-    /// Size factor passed to gmsh as `-setnumber refine`.
-    #[serde(default = "one")]
+    /// Size factor passed to gmsh as `-setnumber refine`; in the file a number or a level
+    /// name (`"coarse"` 2, `"default"` 1, `"fine"` 0.5).
+    #[serde(default = "one", deserialize_with = "defaults::refine_or_level")]
     pub refine: f64,
     /// Spacing of the spline points along the profile (m).
     pub point_step_m: f64,
@@ -123,13 +123,29 @@ fn one_u32() -> u32 {
     1
 }
 
+impl MeshConfig {
+    /// Whether this is the model mesh of gear `g` of `stage` at level `refine`: the whole-gear
+    /// 2-D mesh without crack or strip override that `gearfe stiffness` reads.
+    pub fn is_model_of(&self, stage: &str, g: usize, refine: f64) -> bool {
+        self.stage == stage
+            && self.gear == g
+            && self.dim == 2
+            && self.teeth == Teeth::Whole
+            && self.refine == refine
+            && self.strip_width_m.is_none()
+            && self.crack_depth_m.is_none()
+    }
+}
+
 impl GearPipeline {
-    /// Parses the TOML text (`label` names the file in errors).
+    /// Parses the TOML text and fills in the defaults (`label` names the file in errors).
     pub fn from_toml(text: &str, label: &str) -> Result<GearPipeline> {
-        toml::from_str(text).map_err(|e| GeometryError::Pipeline {
-            path: label.to_string(),
-            reason: e.to_string(),
-        })
+        let file: defaults::GearFile =
+            toml::from_str(text).map_err(|e| GeometryError::Pipeline {
+                path: label.to_string(),
+                reason: e.to_string(),
+            })?;
+        file.expand(label)
     }
 
     /// Reads and parses a file.
@@ -380,6 +396,9 @@ pub fn generate(config: &Path, out_dir: &Path, run: bool) -> Result<Vec<PathBuf>
     }
     Ok(written)
 }
+
+#[path = "config_defaults.rs"]
+pub mod defaults;
 
 #[cfg(test)]
 #[path = "config_tests.rs"]

@@ -5,9 +5,12 @@
 //! `.geo` on disk equals what the code writes now; otherwise the geometry (or the code that
 //! writes it) changed since the mesh was made, and using the mesh would give a silently wrong
 //! answer. [`ensure_mesh`] regenerates such a mesh with gmsh where gmsh is installed and says
-//! exactly what to do where it is not.
+//! exactly what to do where it is not; [`ensure_stage_meshes`] does it for every mesh the FE
+//! stiffness of a stage reads (so a new gear file needs no committed meshes).
 
 use super::config::{mesh_with_gmsh, GearPipeline, MeshConfig};
+use crate::fe::cracked::crack_meshes_for_level;
+use crate::fe::stage::model_mesh;
 use std::path::Path;
 
 /// State of one mesh of the pipeline.
@@ -68,10 +71,38 @@ pub fn ensure_mesh(
     let geo = dir.join(format!("{}.geo", m.geo));
     let text = p.geo(m).map_err(|e| format!("{}: {e}", m.geo))?;
     std::fs::write(&geo, text).map_err(|e| format!("{}: {e}", geo.display()))?;
-    mesh_with_gmsh(gmsh, &geo, &msh, m).map_err(
-        |e| {
-            format!("{why}, and it could not be made: {e}\n(install gmsh with `apt-get install gmsh`, or revert the gear pipeline to the committed geometry)")
-        },
-    )?;
+    let fix = match state {
+        MeshState::Missing => "install gmsh with `apt-get install gmsh` and run again, or make the meshes where gmsh is installed with `gearfe mesh GEAR_FILE` and copy them beside the gear file",
+        _ => "install gmsh with `apt-get install gmsh`, or revert the gear pipeline to the committed geometry",
+    };
+    mesh_with_gmsh(gmsh, &geo, &msh, m)
+        .map_err(|e| format!("{why}, and it could not be made: {e}\n({fix})"))?;
     Ok(Ensured::Regenerated(state))
+}
+
+/// Makes sure every mesh the FE stiffness of `stage` reads at level `refine` is fresh
+/// ([`ensure_mesh`] with `gmsh`): the whole-gear model of both gears and the stage's cracked
+/// pinions of that level. `file` is the gear file (the meshes live beside it; errors name it).
+/// Returns the meshes made, each with the state it was in.
+pub fn ensure_stage_meshes(
+    p: &GearPipeline,
+    file: &Path,
+    stage: &str,
+    refine: f64,
+    gmsh: &str,
+) -> Result<Vec<(String, MeshState)>, String> {
+    let dir = file.parent().unwrap_or(Path::new(""));
+    let in_file = |e: String| format!("{}: {e}", file.display());
+    p.stage(stage).map_err(|e| in_file(e.to_string()))?;
+    let mut made = Vec::new();
+    for g in 0..2 {
+        let m = model_mesh(p, stage, g, refine).map_err(in_file)?;
+        let cracked = crack_meshes_for_level(p, stage, g, refine);
+        for m in std::iter::once(m).chain(cracked) {
+            if let Ensured::Regenerated(state) = ensure_mesh(p, dir, m, gmsh).map_err(in_file)? {
+                made.push((m.msh.clone(), state));
+            }
+        }
+    }
+    Ok(made)
 }
