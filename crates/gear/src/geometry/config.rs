@@ -7,6 +7,7 @@
 //! follow from the module (`defaults.toml`, [`defaults`]); entries in the file win.
 
 use super::contact_line::HelicalSlicing;
+use crate::analytic::iso6336::{GearBlank, IsoInput};
 use super::crack::{CrackSpec, RootCrackGeometry};
 use super::error::{GeometryError, Result};
 use super::geo::{write_geo_2d, MeshSizes, Section2d, Teeth};
@@ -183,6 +184,33 @@ impl GearPipeline {
             face_width: stage.face_width_m,
             split: stage.shift_split,
             min_tip_clearance: stage.min_tip_clearance,
+        })
+    }
+
+    /// The ISO 6336-1:2019 Method B input of a stage (solid blanks, the tips as the geometry
+    /// shortens them, ISO's valid load): the independent reference of its FE mesh stiffness.
+    pub fn iso_input(&self, stage: &StageConfig) -> Result<IsoInput> {
+        let pair = self.pair(stage)?;
+        let alpha_n = stage.normal_pressure_angle_deg.to_radians();
+        Ok(IsoInput {
+            normal_module_mm: stage.normal_module_m * 1e3,
+            teeth: (stage.teeth[0], stage.teeth[1]),
+            helix_angle_rad: stage.helix_angle_deg.to_radians(),
+            normal_pressure_angle_rad: alpha_n,
+            profile_shift: (
+                pair.gears[0].spec.profile_shift,
+                pair.gears[1].spec.profile_shift,
+            ),
+            center_distance_mm: stage.centre_distance_m * 1e3,
+            face_width_mm: stage.face_width_m * 1e3,
+            tip_diameters_mm: Some((
+                2e3 * pair.gears[0].tip_radius,
+                2e3 * pair.gears[1].tip_radius,
+            )),
+            rack_dedendum_over_module: (self.rack.dedendum, self.rack.dedendum),
+            rack_pressure_angle_rad: alpha_n,
+            blank: GearBlank::Solid,
+            line_load_n_per_mm: None,
         })
     }
 
