@@ -21,11 +21,7 @@ use std::process::Command;
 fn user_file(name: &str) -> PathBuf {
     let dir = scratch(name);
     let file = dir.join("user_gears.toml");
-    std::fs::copy(
-        root().join("crates/gear/tests/data/user_gears.toml"),
-        &file,
-    )
-    .unwrap();
+    std::fs::copy(root().join("crates/gear/tests/data/user_gears.toml"), &file).unwrap();
     file
 }
 
@@ -75,7 +71,11 @@ fn with_gmsh_the_meshes_are_made_and_the_stiffness_is_iso_6336s() {
     }
     // the meshes are the ones the gear file describes now
     let p = GearPipeline::load(&file).unwrap();
-    for m in p.mesh.iter().filter(|m| m.stage == "spur" && m.refine == 1.0) {
+    for m in p
+        .mesh
+        .iter()
+        .filter(|m| m.stage == "spur" && m.refine == 1.0)
+    {
         assert_eq!(
             mesh_state(&p, file.parent().unwrap(), m).unwrap(),
             MeshState::Fresh,

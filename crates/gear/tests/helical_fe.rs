@@ -23,7 +23,7 @@
 //! "slicing method with coupling" corrects exactly this). The 3-D check below measures the
 //! per-unit-width premise on a spur slice.
 
-use gearfe_gear::analytic::iso6336::{iso6336_method_b, GearBlank, IsoInput};
+use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::mesh_cycle::{face_slices, CyclePoint, Slice};
 use gearfe_gear::fe::rig::{tooth_of_mesh, tooth_of_mesh_with};
 use gearfe_gear::fe::stage::{stage_stiffness, StageStiffness};
@@ -77,28 +77,7 @@ fn helical_stage_mesh_stiffness_against_iso_6336() {
     let p = pipeline();
     let s = stage1();
     let st = p.stage("stage1").unwrap();
-    let pair = p.pair(st).unwrap();
-    let iso = iso6336_method_b(&IsoInput {
-        normal_module_mm: st.normal_module_m * 1e3,
-        teeth: (st.teeth[0], st.teeth[1]),
-        helix_angle_rad: st.helix_angle_deg.to_radians(),
-        normal_pressure_angle_rad: st.normal_pressure_angle_deg.to_radians(),
-        profile_shift: (
-            pair.gears[0].spec.profile_shift,
-            pair.gears[1].spec.profile_shift,
-        ),
-        center_distance_mm: st.centre_distance_m * 1e3,
-        face_width_mm: st.face_width_m * 1e3,
-        tip_diameters_mm: Some((
-            2e3 * pair.gears[0].tip_radius,
-            2e3 * pair.gears[1].tip_radius,
-        )),
-        rack_dedendum_over_module: (p.rack.dedendum, p.rack.dedendum),
-        rack_pressure_angle_rad: st.normal_pressure_angle_deg.to_radians(),
-        blank: GearBlank::Solid,
-        line_load_n_per_mm: None,
-    })
-    .unwrap();
+    let iso = iso6336_method_b(&p.iso_input(st).unwrap()).unwrap();
     let k_iso = iso.mesh_stiffness_n_per_m(st.face_width_m * 1e3);
     let k_iso_th = k_iso / iso.c_m;
     let (mean, max, min) = s.stats(false);

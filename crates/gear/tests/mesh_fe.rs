@@ -17,7 +17,7 @@
 //! the plain average of the 50 samples per pitch was 1.2 % higher, as its grid starts on a
 //! pair's entry and so counts one sample too many of double contact per pitch.)
 
-use gearfe_gear::analytic::iso6336::{iso6336_method_b, GearBlank, IsoInput};
+use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::stage::stage_stiffness;
 use gearfe_gear::geometry::config::GearPipeline;
 use std::path::PathBuf;
@@ -28,28 +28,7 @@ fn spur_stage_mesh_stiffness_against_iso_6336() {
     let p = GearPipeline::load(&dir.join("rig_gears.toml")).unwrap();
     let s = stage_stiffness(&p, &dir, "stage2").unwrap();
     let st = p.stage("stage2").unwrap();
-    let pair = p.pair(st).unwrap();
-    let iso = iso6336_method_b(&IsoInput {
-        normal_module_mm: st.normal_module_m * 1e3,
-        teeth: (st.teeth[0], st.teeth[1]),
-        helix_angle_rad: 0.0,
-        normal_pressure_angle_rad: st.normal_pressure_angle_deg.to_radians(),
-        profile_shift: (
-            pair.gears[0].spec.profile_shift,
-            pair.gears[1].spec.profile_shift,
-        ),
-        center_distance_mm: st.centre_distance_m * 1e3,
-        face_width_mm: st.face_width_m * 1e3,
-        tip_diameters_mm: Some((
-            2e3 * pair.gears[0].tip_radius,
-            2e3 * pair.gears[1].tip_radius,
-        )),
-        rack_dedendum_over_module: (p.rack.dedendum, p.rack.dedendum),
-        rack_pressure_angle_rad: st.normal_pressure_angle_deg.to_radians(),
-        blank: GearBlank::Solid,
-        line_load_n_per_mm: None,
-    })
-    .unwrap();
+    let iso = iso6336_method_b(&p.iso_input(st).unwrap()).unwrap();
     let k_iso = iso.mesh_stiffness_n_per_m(st.face_width_m * 1e3);
     let k_iso_th = k_iso / iso.c_m;
     let (mean, max, min) = s.stats(false);

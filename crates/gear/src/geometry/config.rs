@@ -7,7 +7,6 @@
 //! follow from the module (`defaults.toml`, [`defaults`]); entries in the file win.
 
 use super::contact_line::HelicalSlicing;
-use crate::analytic::iso6336::{GearBlank, IsoInput};
 use super::crack::{CrackSpec, RootCrackGeometry};
 use super::error::{GeometryError, Result};
 use super::geo::{write_geo_2d, MeshSizes, Section2d, Teeth};
@@ -17,6 +16,7 @@ use super::loads::{contact_strips, LoadStrip};
 use super::pair::{GearPair, PairSpec, ShiftSplit};
 use super::profile::ToothProfile;
 use super::rack::BasicRack;
+use crate::analytic::iso6336::{GearBlank, IsoInput};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 

@@ -245,10 +245,10 @@ impl GearFile {
                         d.stage.positions_spur
                     }),
                     strip_width_m: s.strip_width_m.unwrap_or(d.stage.strip_width_mn * m),
-                    section_exclusion_m: s.section_exclusion_m.or(
-                        (!exclusion_of_fe && fe.is_some())
-                            .then_some(d.stage.section_exclusion_mn * m),
-                    ),
+                    section_exclusion_m: s
+                        .section_exclusion_m
+                        .or((!exclusion_of_fe && fe.is_some())
+                            .then_some(d.stage.section_exclusion_mn * m)),
                     face_slices: s.face_slices.or(helical.then(|| {
                         ((s.face_width_m / (d.stage.face_slice_width_mn * m)).round() as usize)
                             .max(1)

@@ -37,6 +37,15 @@ fn model_meshes<'a>(p: &'a GearPipeline, stage: &str) -> Vec<&'a MeshConfig> {
     v
 }
 
+/// The model meshes of the pinion of a stage.
+fn pinion_meshes<'a>(p: &'a GearPipeline, stage: &str) -> Vec<&'a str> {
+    model_meshes(p, stage)
+        .into_iter()
+        .filter(|m| m.gear == 0)
+        .map(|m| m.msh.as_str())
+        .collect()
+}
+
 #[test]
 fn defaults_parse() {
     let d = defaults();
@@ -53,8 +62,10 @@ fn defaults_parse() {
 fn a_pair_from_gear_data_alone_gets_meshes_and_settings_from_its_module() {
     let p = GearPipeline::load(&user_file()).unwrap();
     let rig = GearPipeline::load(&gears_dir().join("rig_gears.toml")).unwrap();
-    for (stage, rig_stage, teeth) in [("spur", "stage2", [21, 37]), ("helical", "stage1", [19, 29])]
-    {
+    for (stage, rig_stage, teeth) in [
+        ("spur", "stage2", [21, 37]),
+        ("helical", "stage1", [19, 29]),
+    ] {
         let st = p.stage(stage).unwrap();
         let m = st.normal_module_m;
         let rig_m = rig.stage(rig_stage).unwrap().normal_module_m;
@@ -192,8 +203,18 @@ fn rig_stages_expand_to_their_explicit_entries() {
     }
     let (fa, fb) = (rig.fe.as_ref().unwrap(), bare.fe.as_ref().unwrap());
     assert_eq!(
-        (fa.analysis, fa.force_n, fa.section_band_m, fa.steps_per_pitch),
-        (fb.analysis, fb.force_n, fb.section_band_m, fb.steps_per_pitch)
+        (
+            fa.analysis,
+            fa.force_n,
+            fa.section_band_m,
+            fa.steps_per_pitch
+        ),
+        (
+            fb.analysis,
+            fb.force_n,
+            fb.section_band_m,
+            fb.steps_per_pitch
+        )
     );
     assert_eq!(fa.section_exclusion_m, fb.section_exclusion_m);
 }
@@ -210,14 +231,13 @@ fn explicit_entries_win_and_nothing_is_added_to_the_rig() {
            dim = 2\nteeth = \"whole\"\nsizes = { strip = 4e-5, flank = 4e-4, body = 1e-3, grow = 0.005 }\n\
            refine = \"fine\"\npoint_step_m = 5e-5\n";
     let p = GearPipeline::from_toml(&text, "mine.toml").unwrap();
-    let pinion: Vec<&str> = model_meshes(&p, "spur")
-        .into_iter()
-        .filter(|m| m.gear == 0)
-        .map(|m| m.msh.as_str())
-        .collect();
     assert_eq!(
-        pinion,
-        ["my_pinion_fine.msh", "z21_whole_2d.msh", "z21_whole_2d_coarse.msh"]
+        pinion_meshes(&p, "spur"),
+        [
+            "my_pinion_fine.msh",
+            "z21_whole_2d.msh",
+            "z21_whole_2d_coarse.msh"
+        ]
     );
 }
 
@@ -227,13 +247,8 @@ fn explicit_entries_win_and_nothing_is_added_to_the_rig() {
 fn default_names_do_not_clash() {
     let text = user_text().replace("teeth = [19, 29]", "teeth = [21, 29]");
     let p = GearPipeline::from_toml(&text, "mine.toml").unwrap();
-    let helical: Vec<&str> = model_meshes(&p, "helical")
-        .into_iter()
-        .filter(|m| m.gear == 0)
-        .map(|m| m.msh.as_str())
-        .collect();
     assert_eq!(
-        helical,
+        pinion_meshes(&p, "helical"),
         [
             "helical_z21_whole_2d.msh",
             "helical_z21_whole_2d_coarse.msh",
