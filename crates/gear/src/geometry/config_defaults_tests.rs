@@ -83,7 +83,7 @@ fn a_pair_from_gear_data_alone_gets_meshes_and_settings_from_its_module() {
             .into_iter()
             .find(|r| r.gear == 0 && r.refine == 1.0)
             .unwrap();
-        for g in 0..2 {
+        for (g, z) in teeth.into_iter().enumerate() {
             for (level, refine) in [("coarse", 2.0), ("default", 1.0), ("fine", 0.5)] {
                 let here: Vec<_> = meshes
                     .iter()
@@ -91,7 +91,7 @@ fn a_pair_from_gear_data_alone_gets_meshes_and_settings_from_its_module() {
                     .collect();
                 assert_eq!(here.len(), 1, "{stage} gear {g} {level}");
                 let x = here[0];
-                assert_eq!(x.geo, format!("z{}_whole_2d", teeth[g]));
+                assert_eq!(x.geo, format!("z{z}_whole_2d"));
                 let per_module = |a: f64, b: f64| (a / m - b / rig_m).abs() < 1e-12;
                 let (s, r) = (x.sizes, reference.sizes);
                 assert!(
@@ -153,10 +153,11 @@ fn rig_without_defaulted_entries() -> String {
     fe.retain(|k, _| k == "youngs_modulus" || k == "poisson_ratio");
     t["mesh"].as_array_mut().unwrap().retain(|m| {
         let m = m.as_table().unwrap();
-        !(m["dim"].as_integer() == Some(2)
+        let model = m["dim"].as_integer() == Some(2)
             && m["teeth"].as_str() == Some("whole")
             && !m.contains_key("crack_depth_m")
-            && !m.contains_key("strip_width_m"))
+            && !m.contains_key("strip_width_m");
+        !model
     });
     toml::to_string(&t).unwrap()
 }
