@@ -1,8 +1,9 @@
 //! The whole components pipeline: `run` on `pipelines/components.toml`, written into a
 //! `stiffness.json` that already holds a gear-mesh entry, read back.
-//! Checks the schema the LPM reads (`crates/lpm/src/stiffness_file.rs`, deny_unknown_fields):
-//! `shafts.NAME = {torsional_n_m_per_rad, torque_n_m, fe}`, `bearings.NAME = {kx_n_per_m,
-//! ky_n_per_m, load_n, fe}` (`fe` informational), positive values, names as in
+//! Checks the schema the LPM reads (`gearfe_stiffness`, version 2, deny_unknown_fields):
+//! `shafts.NAME = {direction: torsional, load_cases: [{torsional_n_m_per_rad, torque_n_m, fe}]}`,
+//! `bearings.NAME = {direction: radial, load_cases: [{kx_n_per_m, ky_n_per_m, load_n, fe}]}`
+//! (`fe` informational), positive values, names as in
 //! `pipelines/paper_table6.toml`; the bearing entry is the support spring of `fe.support`.
 //! The written file is then read by the LPM's own reader (`gearfe_lpm::stiffness_file`) and
 //! applied to `pipelines/paper_table6.toml`, whose bearing counts must be the
@@ -32,7 +33,8 @@ fn pipeline_writes_stiffness_json() {
         r#"{"schema_version": 1, "source": "gear", "gear_meshes": {"stage2": {"mean_n_per_m": 3e8}}}"#,
     )
     .unwrap();
-    r.entries().write(&path, "gearfe-components").unwrap();
+    let who = gearfe_stiffness::Provenance::new("gearfe-components", "test", "e2e", Vec::new());
+    r.entries().write(&path, who).unwrap();
     let doc: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     let lpm =
@@ -67,17 +69,23 @@ fn pipeline_writes_stiffness_json() {
             b.name
         );
     }
-    assert_eq!(doc["gear_meshes"]["stage2"]["mean_n_per_m"], 3e8);
-    assert_eq!(doc["source"], "gear; gearfe-components");
+    assert_eq!(
+        doc["gear_meshes"]["stage2"]["load_cases"][0]["mean_n_per_m"],
+        3e8
+    );
+    assert_eq!(doc["provenance"][0]["command"], "gear");
+    assert_eq!(doc["provenance"][1]["program"], "gearfe-components");
     for s in ["shaft1", "shaft2"] {
-        let e = doc["shafts"][s].as_object().unwrap();
+        assert_eq!(doc["shafts"][s]["direction"], "torsional");
+        let e = doc["shafts"][s]["load_cases"][0].as_object().unwrap();
         assert_eq!(e.len(), 3);
         assert_eq!(e["fe"]["k_n_m_per_rad"].as_array().unwrap().len(), 17);
         assert!(e["torsional_n_m_per_rad"].as_f64().unwrap() > 0.0);
         assert_eq!(e["torque_n_m"], 1.0);
     }
     for b in ["NJ306", "NJ308", "33208", "33210"] {
-        let e = doc["bearings"][b].as_object().unwrap();
+        assert_eq!(doc["bearings"][b]["direction"], "radial");
+        let e = doc["bearings"][b]["load_cases"][0].as_object().unwrap();
         let mut keys: Vec<&str> = e.keys().map(|k| k.as_str()).collect();
         keys.sort();
         assert_eq!(keys, ["fe", "kx_n_per_m", "ky_n_per_m", "load_n"]);

@@ -190,7 +190,7 @@ fn fe_stiffness_feeds_the_lpm() {
             .arg(&mesh_only),
     );
     let s = json(&mesh_only.join("stiffness.json"));
-    let e = &s["gear_meshes"]["stage2"];
+    let e = &s["gear_meshes"]["stage2"]["load_cases"][0];
     let mean = e["mean_n_per_m"].as_f64().unwrap();
     assert!(mean > 1e8 && mean < 1e10, "{mean}");
     assert_eq!(e["curve"]["k_n_per_m"].as_array().unwrap().len(), 17 * 50);

@@ -139,11 +139,11 @@ fn run_chain_cache_and_sensitivity() {
 
     // The LPM read what the FE wrote: perturb stage2 by 0.1 % and compare with the sensitivity.
     let mut sj = json(&out.join("stiffness.json"));
-    let k = sj["gear_meshes"]["stage2"]["mean_n_per_m"]
+    let k = sj["gear_meshes"]["stage2"]["load_cases"][0]["mean_n_per_m"]
         .as_f64()
         .unwrap();
     let dk = 1e-3 * k;
-    sj["gear_meshes"]["stage2"]["mean_n_per_m"] = serde_json::json!(k + dk);
+    sj["gear_meshes"]["stage2"]["load_cases"][0]["mean_n_per_m"] = serde_json::json!(k + dk);
     let edited = dir.join("edited.json");
     std::fs::write(&edited, serde_json::to_string(&sj).unwrap()).unwrap();
     let m2 = dir.join("modal_edited");
@@ -200,7 +200,7 @@ fn run_chain_cache_and_sensitivity() {
         s3.contains("stiffness of shafts and bearings: cached"),
         "{s3}"
     );
-    let k3 = json(&out.join("stiffness.json"))["gear_meshes"]["stage2"]["mean_n_per_m"]
+    let k3 = json(&out.join("stiffness.json"))["gear_meshes"]["stage2"]["load_cases"][0]["mean_n_per_m"]
         .as_f64()
         .unwrap();
     assert_eq!(k3, k, "the same mesh content gives the same stiffness");

@@ -1,10 +1,9 @@
 //! `gearfe stiffness` on both stages of the rig (meshes/gears/rig_gears.toml): the spur stage 2
 //! and the helical stage 1 (slice model), into one stiffness.json that `gearfe modal` reads.
 //!
-//! Goal: the helical entry exists and is written in the LPM's convention — the LPM multiplies a
-//! mesh value by cos²β (`helix_cos_power = 2`, pipelines/paper_table6.toml, as Table 2's normal
-//! K_m requires), so the entry holds K_m = k_t / cos²β with k_t the transverse line-of-action
-//! stiffness kept in `fe` (checked to 1e-12); the spur entry is unchanged by it (β = 0). Curve
+//! Goal: the helical entry exists and states its direction — both entries hold the transverse
+//! line-of-action stiffness k_t (`direction: transverse_line_of_action`, which the LPM uses as
+//! it is, without its cos²β), and each curve's tooth pairs sum to it (checked to 1e-12). Curve
 //! over one pinion revolution at 50 steps per pitch, 4–5 pairs in contact for stage 1 (the
 //! paper's eqs 27–28), 16 / 17 positions per tooth table. The physics of the values is tested
 //! in crates/gear/tests/helical_fe.rs and mesh_fe.rs.
@@ -72,7 +71,7 @@ fn json(path: &std::path::Path) -> Value {
 }
 
 #[test]
-fn stiffness_of_both_stages_with_the_helical_one_in_the_lpm_convention() {
+fn stiffness_of_both_stages_along_the_transverse_line_of_action() {
     let dir = scratch("stiffness_all_stages");
     let t0 = std::time::Instant::now();
     let out = run_ok(
@@ -86,18 +85,29 @@ fn stiffness_of_both_stages_with_the_helical_one_in_the_lpm_convention() {
     let meshes = s["gear_meshes"].as_object().unwrap();
     assert_eq!(meshes.len(), 2, "{:?}", meshes.keys());
     for (name, z1, positions, beta) in [("stage1", 34, 16, 12f64), ("stage2", 17, 17, 0.0)] {
-        let e = &s["gear_meshes"][name];
-        let fe = &e["fe"];
-        let f = 1.0 / beta.to_radians().cos().powi(2);
-        let mean = e["mean_n_per_m"].as_f64().unwrap();
-        let kt = fe["transverse_line_of_action"]["mean_n_per_m"]
-            .as_f64()
-            .unwrap();
-        assert!(
-            (mean / (kt * f) - 1.0).abs() < 1e-12,
-            "{name}: {mean} vs {kt}·{f}"
+        assert_eq!(
+            s["gear_meshes"][name]["direction"], "transverse_line_of_action",
+            "{name}"
         );
-        assert_eq!(fe["to_lpm_factor"].as_f64().unwrap(), f);
+        let e = &s["gear_meshes"][name]["load_cases"][0];
+        let fe = &e["fe"];
+        assert_eq!(fe["helix_angle_deg"].as_f64().unwrap(), beta);
+        assert!(fe.get("to_lpm_factor").is_none(), "{name}: no K_m = k_t/cos²β round trip");
+        let mean = e["mean_n_per_m"].as_f64().unwrap();
+        // The tooth pairs' secants sum to the combined curve at every sample.
+        let k = e["curve"]["k_n_per_m"].as_array().unwrap();
+        let mut sum = vec![0.0; k.len()];
+        for p in e["curve"]["tooth_pairs"].as_array().unwrap() {
+            let first = p["first_sample"].as_u64().unwrap() as usize;
+            for (i, v) in p["secant_n_per_m"].as_array().unwrap().iter().enumerate() {
+                sum[first + i] += v.as_f64().unwrap();
+            }
+            assert_eq!(p["secant_n_per_m"], p["tangent_n_per_m"], "{name}: linear FE");
+        }
+        for (a, b) in sum.iter().zip(k) {
+            let b = b.as_f64().unwrap();
+            assert!((a / b - 1.0).abs() < 1e-12, "{name}: {a} vs {b}");
+        }
         assert!(mean > 1e9 && mean < 1e10, "{name}: {mean}");
         let k = e["curve"]["k_n_per_m"].as_array().unwrap();
         assert_eq!(k.len(), z1 * 50, "{name}");
@@ -114,12 +124,17 @@ fn stiffness_of_both_stages_with_the_helical_one_in_the_lpm_convention() {
             assert!(t.contains("</svg>"), "{svg} {name}");
         }
     }
-    let pairs = s["gear_meshes"]["stage1"]["curve"]["pairs_in_contact"]
+    let pairs = s["gear_meshes"]["stage1"]["load_cases"][0]["curve"]["pairs_in_contact"]
         .as_array()
         .unwrap();
     assert!(pairs.iter().all(|p| (4..=5).contains(&p.as_u64().unwrap())));
-    assert_eq!(s["gear_meshes"]["stage1"]["fe"]["face_slices"], 200);
-    let cracked = s["gear_meshes"]["stage2"]["cracked"].as_array().unwrap();
+    assert_eq!(
+        s["gear_meshes"]["stage1"]["load_cases"][0]["fe"]["face_slices"],
+        200
+    );
+    let cracked = s["gear_meshes"]["stage2"]["load_cases"][0]["cracked"]
+        .as_array()
+        .unwrap();
     assert!(cracked.len() >= 4, "{} cracked meshes", cracked.len());
     for c in cracked {
         let m = &c["fe"]["mesh"];
@@ -186,7 +201,7 @@ fn stiffness_json_is_the_same_for_one_and_two_threads() {
         let mut v = json(&out.join("stiffness.json"));
         without_timings(&mut v);
         assert!(
-            v["gear_meshes"]["stage2"]["cracked"]
+            v["gear_meshes"]["stage2"]["load_cases"][0]["cracked"]
                 .as_array()
                 .is_some_and(|c| c.len() == 5),
             "the five cracked depths are in the file"

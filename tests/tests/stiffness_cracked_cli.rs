@@ -33,7 +33,7 @@ fn stiffness_json_holds_the_cracked_pinion_curves() {
     let s: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("stiffness.json")).unwrap())
             .unwrap();
-    let e = &s["gear_meshes"]["stage2"];
+    let e = &s["gear_meshes"]["stage2"]["load_cases"][0];
     let angles = e["curve"]["pinion_angle_deg"].as_array().unwrap();
     let healthy = e["curve"]["k_n_per_m"].as_array().unwrap();
     let pairs = &e["curve"]["pairs_in_contact"];

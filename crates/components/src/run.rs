@@ -7,7 +7,7 @@
 use crate::bearing::fe::{fe_bearing, FeBearing};
 use crate::bearing::{analytical_models, ModelCurves};
 use crate::error::ComponentsError;
-use crate::output::{BearingEntry, Entries, ShaftEntry};
+use crate::output::{shaft_entry, Entries};
 use crate::pipeline::{BearingSpec, Components};
 use crate::shaft::bending::ShaftBending;
 use crate::shaft::fe::shaft_fe;
@@ -79,7 +79,7 @@ impl ComponentsRun {
         for (s, b) in self.shafts.iter().zip(&self.bending) {
             e.shafts.insert(
                 s.name.clone(),
-                ShaftEntry::from_torsion(s, serde_json::json!({ "bending": b })),
+                shaft_entry(s, serde_json::json!({ "bending": b })),
             );
         }
         for b in &self.bearings {
@@ -98,10 +98,11 @@ impl ComponentsRun {
             };
             e.bearings.insert(
                 b.spec.name.clone(),
-                BearingEntry {
+                gearfe_stiffness::BearingLoadCase {
+                    torque_n_m: None,
                     kx_n_per_m: k[0],
                     ky_n_per_m: k[1],
-                    load_n: f[0].hypot(f[1]),
+                    load_n: Some(f[0].hypot(f[1])),
                     fe: Some(serde_json::json!({
                         "what": match b.support {
                             Some(_) => "kx, ky: the LPM's bearing spring = the bearing (tangent k_xx, k_yy at the operating reaction operating_force_n, mean of the two roller phases) in series with the shaft's bending at the gear seat and the housing, per bearing (see support)",

@@ -22,12 +22,12 @@ pub fn comparison(r: &ComponentsRun) -> Value {
         let mean = |f: &dyn Fn(&crate::bearing::PhaseCurve) -> f64| {
             m.phases.iter().map(f).sum::<f64>() / m.phases.len() as f64
         };
-        let eq31 = mean(&|p| p.operating.eq31_n_per_m);
+        let secant = mean(&|p| p.operating.secant_n_per_m);
         // null for an axis the operating force has no component on (undefined in eqs 33–34).
-        let eq33 = [0, 1].map(|i| {
+        let axis_secant = [0, 1].map(|i| {
             m.phases
                 .iter()
-                .map(|p| p.operating.eq33_34_n_per_m[i])
+                .map(|p| p.operating.axis_secant_n_per_m[i])
                 .sum::<Option<f64>>()
                 .map(|s| s / m.phases.len() as f64)
         });
@@ -41,8 +41,8 @@ pub fn comparison(r: &ComponentsRun) -> Value {
             "tangent_alone_over_table5": [alone[0] / t5[0], alone[1] / t5[1]],
             "lpm_series_n_per_m": lpm,
             "lpm_series_over_table5": [lpm[0] / t5[0], lpm[1] / t5[1]],
-            "eq31_secant_n_per_m": eq31,
-            "eq33_34_secant_n_per_m": eq33,
+            "secant_n_per_m": secant,
+            "axis_secant_n_per_m": axis_secant,
             "tangent_by_phase_n_per_m": m.phases.iter().map(|p| json!({
                 "phase": p.phase,
                 "xx": p.operating.tangent_n_per_m[0][0],
@@ -69,7 +69,7 @@ pub fn comparison(r: &ComponentsRun) -> Value {
         }
     }
     json!({
-        "what": "the bearing alone = FE tangent k_xx, k_yy at the operating reaction (mean of the two roller phases); lpm_series = what stiffness.json gets (in series with the shaft's bending and the housing); eq31 / eq33_34 = the paper's secant definitions on the same FE case",
+        "what": "the bearing alone = FE tangent k_xx, k_yy at the operating reaction (mean of the two roller phases); lpm_series = what stiffness.json gets (in series with the shaft's bending and the housing); secant (eqs 31–32) / axis_secant (eqs 33–34) = the paper's secant definitions on the same FE case",
         "bearings": rows,
         "size_order": pairs,
     })

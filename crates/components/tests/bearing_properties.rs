@@ -654,12 +654,12 @@ fn curves_of_the_pipeline_path_are_what_they_say() {
                 assert!(norm([o.force_n[0] - f[0], o.force_n[1] - f[1]]) <= 1e-15 * norm(f));
                 let d = o.displacement_m;
                 assert!(
-                    (o.eq31_n_per_m - norm(f) / norm(d)).abs() <= 1e-12 * o.eq31_n_per_m,
+                    (o.secant_n_per_m - norm(f) / norm(d)).abs() <= 1e-12 * o.secant_n_per_m,
                     "{label}"
                 );
                 for i in 0..2 {
                     // Defined (and F_i/δ_i) where the force has a component, else None.
-                    let k = o.eq33_34_n_per_m[i];
+                    let k = o.axis_secant_n_per_m[i];
                     match k {
                         Some(k) => assert!(
                             k.is_finite() && (k - f[i] / d[i]).abs() <= 1e-12 * k.abs(),

@@ -34,7 +34,7 @@ fn four_bearings_against_table5() {
                     "{} {:<18} {:>10}: F {:?} N, δ [{:.3e}, {:.3e}] m; tangent xx {:.3e} yy {:.3e} xy {:.3e}; eq31 {:.3e}; Table 5 {:.3e} / {:.3e}",
                     b.name, m.model, p.phase, o.force_n, o.displacement_m[0], o.displacement_m[1],
                     o.tangent_n_per_m[0][0], o.tangent_n_per_m[1][1], o.tangent_n_per_m[0][1],
-                    o.eq31_n_per_m, t5.1, t5.2
+                    o.secant_n_per_m, t5.1, t5.2
                 );
                 for q in &p.curve {
                     assert!(
@@ -71,12 +71,24 @@ fn four_bearings_against_table5() {
 #[test]
 fn merge_keeps_gear_entries_and_rejects_other_schemas() {
     let e = Entries::default();
-    let old =
-        serde_json::json!({"schema_version": 1, "gear_meshes": {"stage1": {"mean_n_per_m": 1e8}}});
-    let doc = e.merge(Some(old), "components").unwrap();
-    assert_eq!(doc["gear_meshes"]["stage1"]["mean_n_per_m"], 1e8);
-    let err = e
-        .merge(Some(serde_json::json!({"schema_version": 2})), "x")
-        .unwrap_err();
+    let dir = std::env::temp_dir().join(format!("gearfe-merge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("stiffness.json");
+    let who = || gearfe_stiffness::Provenance::new("gearfe", "test", "components", Vec::new());
+    std::fs::write(
+        &path,
+        r#"{"schema_version": 1, "gear_meshes": {"stage1": {"mean_n_per_m": 1e8}}}"#,
+    )
+    .unwrap();
+    e.write(&path, who()).unwrap();
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(
+        doc["gear_meshes"]["stage1"]["load_cases"][0]["mean_n_per_m"],
+        1e8
+    );
+    std::fs::write(&path, r#"{"schema_version": 3}"#).unwrap();
+    let err = e.write(&path, who()).unwrap_err();
     assert!(err.to_string().contains("schema_version"));
+    std::fs::remove_dir_all(&dir).ok();
 }

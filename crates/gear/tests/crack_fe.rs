@@ -34,7 +34,7 @@ use gearfe_gear::fe::cracked::{
     crack_meshes, cracked_stage, cracked_tooth, with_added_compliance, CrackedMeshStiffness,
 };
 use gearfe_gear::fe::rig::{load_positions, tooth_of_mesh};
-use gearfe_gear::fe::stage::{stage_stiffness, StageStiffness};
+use gearfe_gear::fe::stage::{stage_stiffness, CurveStats, CycleCurve, StageStiffness};
 use gearfe_gear::geometry::config::GearPipeline;
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -529,7 +529,7 @@ fn cracked_fe_against_the_fracture_mechanics_crack_model() {
 fn cracked_mesh_stiffness_over_one_revolution() {
     let (s, cracked) = runs();
     let steps = pipeline().fe.clone().unwrap().steps_per_pitch;
-    let (mean_h, _, _) = s.stats(false);
+    let CurveStats { mean_n_per_m: mean_h, .. } = s.stats(CycleCurve::IndependentPairs);
     let mut last = mean_h;
     for c in cracked {
         assert_eq!(c.cycle.len(), s.cycle.len());

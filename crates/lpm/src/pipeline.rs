@@ -65,6 +65,10 @@ pub struct MeshSpec {
     pub gear: String,
     pub mate: String,
     pub k_n_per_m: f64,
+    /// The direction `k_n_per_m` acts along: the LPM file's values are the paper's Table 2 K_m,
+    /// normal to the flank (projected by `cosⁿβ`); a stiffness file may give the transverse
+    /// line of action (used as it is).
+    pub k_direction: gearfe_stiffness::Direction,
     pub pressure_angle_deg: f64,
     pub helix_angle_deg: f64,
     /// Angle of the line of action from the y axis; defaults to the pressure angle (eq 21).
@@ -395,6 +399,7 @@ impl Pipeline {
                 gear,
                 mate,
                 k_n_per_m: cx.positive(&m.k_n_per_m, "gear_meshes.k_n_per_m")?,
+                k_direction: gearfe_stiffness::Direction::NormalToFlank,
                 pressure_angle_deg: cx.in_range(
                     &m.pressure_angle_deg,
                     "gear_meshes.pressure_angle_deg",
@@ -584,11 +589,14 @@ impl Pipeline {
                     (an.tan() / b.cos()).atan()
                 }
             };
-            let factor = m
-                .helix_angle_deg
-                .to_radians()
-                .cos()
-                .powi(self.options.helix_cos_power as i32);
+            let factor = match m.k_direction {
+                gearfe_stiffness::Direction::NormalToFlank => m
+                    .helix_angle_deg
+                    .to_radians()
+                    .cos()
+                    .powi(self.options.helix_cos_power as i32),
+                _ => 1.0,
+            };
             springs.push(Spring {
                 param: m.name.clone(),
                 value: m.k_n_per_m,

@@ -69,14 +69,14 @@ fn stiffness_override_and_contact_compliance_in_series() {
 fn stiffness_file_errors() {
     let mut p = Pipeline::parse(&paper_text(), "paper").unwrap();
     let cases = [
-        (r#"{"schema_version":2}"#, "schema_version 2"),
+        (r#"{"schema_version":3}"#, "schema_version: expected 1 or 2, got 3"),
         (
             r#"{"schema_version":1,"shafts":{"nope":{"torsional_n_m_per_rad":1.0}}}"#,
             "shafts.nope",
         ),
         (
             r#"{"schema_version":1,"bearings":{"33208":{"kx_n_per_m":-1.0,"ky_n_per_m":1.0}}}"#,
-            "bearings.33208.kx_n_per_m",
+            "bearings.33208.load_cases[0].kx_n_per_m",
         ),
         (
             r#"{"schema_version":1,"bearings":{"33208":{"kx_n_per_m":1.0}}}"#,
@@ -92,7 +92,7 @@ fn stiffness_file_errors() {
         ),
         (
             r#"{"schema_version":1,"gear_meshes":{"stage1":{"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,1],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]},"cracked":[{"crack_depth_m":0.001,"cracked_tooth":0,"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,2],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]}}]}}}"#,
-            "cracked[0].curve.pinion_angle_deg must equal",
+            "cracked[0].curve.pinion_angle_deg: expected the healthy curve's angles",
         ),
         (
             r#"{"schema_version":1,"gear_meshes":{"stage1":{"mean_n_per_m":1.0,"cracked":[{"crack_depth_m":-0.001,"cracked_tooth":0,"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,2],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]}}]}}}"#,

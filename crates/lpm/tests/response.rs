@@ -9,7 +9,6 @@ use gearfe_lpm::response::settings::{Contact, Damping, Discard};
 use gearfe_lpm::response::system::{dot, DynSystem, MeshScratch};
 use gearfe_lpm::response::{run_sweep, Rig, SweepRequest};
 use gearfe_lpm::stiffness_file::{MeshCurve, MeshStiffness, StiffnessFile};
-use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
 const PAPER_K2: f64 = 11_456_269.02;
@@ -25,32 +24,38 @@ fn smooth_file(k0: f64, a: f64, n: usize) -> StiffnessFile {
         .iter()
         .map(|t| k0 * (1.0 + a * (17.0 * t.to_radians()).sin()))
         .collect();
-    let mut gm = BTreeMap::new();
-    gm.insert(
+    let mut doc = gearfe_stiffness::StiffnessFile {
+        provenance: vec![gearfe_stiffness::Provenance::new(
+            "gearfe tests",
+            env!("CARGO_PKG_VERSION"),
+            "SYNTHETIC smooth curve",
+            Vec::new(),
+        )],
+        ..Default::default()
+    };
+    doc.gear_meshes.insert(
         "stage2".to_string(),
-        MeshStiffness {
-            mean_n_per_m: k0,
-            max_n_per_m: None,
-            min_n_per_m: None,
-            curve: Some(MeshCurve {
-                pinion_angle_deg: angles,
-                k_n_per_m: k,
-                pairs_in_contact: vec![1; n],
-            }),
-            load_n: None,
-            torque_n_m: None,
-            contact_compliance_m_per_n: None,
-            cracked: Vec::new(),
-            fe: None,
+        gearfe_stiffness::GearMesh {
+            direction: gearfe_stiffness::Direction::NormalToFlank,
+            load_cases: vec![MeshStiffness {
+                mean_n_per_m: k0,
+                max_n_per_m: None,
+                min_n_per_m: None,
+                curve: Some(MeshCurve {
+                    pinion_angle_deg: angles,
+                    k_n_per_m: k,
+                    pairs_in_contact: vec![1; n],
+                    tooth_pairs: Vec::new(),
+                }),
+                load_n: None,
+                pinion_torque_n_m: None,
+                contact_compliance_m_per_n: None,
+                cracked: Vec::new(),
+                fe: None,
+            }],
         },
     );
-    StiffnessFile {
-        schema_version: 1,
-        source: Some("SYNTHETIC smooth curve".into()),
-        gear_meshes: gm,
-        shafts: BTreeMap::new(),
-        bearings: BTreeMap::new(),
-    }
+    StiffnessFile::from_document(doc, "smooth", None).unwrap()
 }
 
 /// Input on shaft 1 at 3000 r/min: stage 1 meshes at 34 × 50 = 1700 Hz, stage 2 at 17 × 50 =
@@ -608,7 +613,7 @@ fn synthetic_fixture_is_current() {
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/stiffness_synthetic_cracked.json"
     );
-    let text = serde_json::to_string(&common::synthetic_file(PAPER_K2, &depths())).unwrap() + "\n";
+    let text = serde_json::to_string(&common::synthetic_file(PAPER_K2, &depths()).document).unwrap() + "\n";
     if std::env::var("REGENERATE_FIXTURES").is_ok() {
         std::fs::write(path, &text).unwrap();
     }

@@ -142,7 +142,7 @@ fn v1_fixtures_convert_to_v2() {
         "hand-written example for pipelines/paper_table6.toml (values of Tables 2-5)"
     );
 
-    let c = load(&fixture("stiffness_synthetic_cracked.json")).unwrap();
+    let c = load(&fixture("stiffness_synthetic_cracked_v1.json")).unwrap();
     let m = &c.gear_meshes["stage2"].load_cases[0];
     assert_eq!(c.gear_meshes["stage2"].direction, Direction::NormalToFlank);
     assert!(!m.cracked.is_empty());
@@ -150,6 +150,13 @@ fn v1_fixtures_convert_to_v2() {
         m.cracked[0].curve.pinion_angle_deg,
         m.curve.as_ref().unwrap().pinion_angle_deg
     );
+    // The same synthetic file written as version 2 (by crates/lpm/tests/common) holds the
+    // same entries.
+    let v2 = load(&fixture("stiffness_synthetic_cracked.json")).unwrap();
+    assert!(std::fs::read_to_string(fixture("stiffness_synthetic_cracked.json"))
+        .unwrap()
+        .contains("\"schema_version\":2"));
+    assert_eq!(v2.gear_meshes, c.gear_meshes);
     // The converted file writes and reads back as version 2.
     let path = tmp("v1");
     write(&path, &c).unwrap();

@@ -9,19 +9,23 @@
 //! and secant per bearing and model) and, for the bearings of `--bearing-fe`,
 //! `bearing_deformed.svg`.
 //!
-//! Direction of the values: the LPM multiplies a mesh entry by cos²β (`helix_cos_power = 2` in
-//! every pipeline, as Table 6 requires: Table 2's K_m acts normal to the flank), so a helical
-//! stage's transverse line-of-action stiffness k_t is written as K_m = k_t / cos²β; the LPM
-//! then applies exactly k_t. Spur stages are unchanged (β = 0). The `fe` object keeps k_t.
+//! Every value is written along the transverse line of action (`direction:
+//! transverse_line_of_action` of the stiffness file, schema version 2 of `gearfe_stiffness`),
+//! for spur and helical stages alike: the LPM uses it as it is. Each curve carries its tooth
+//! pairs (the FE mesh cycle's per-pair stiffness; secant = tangent and no-load separation 0 for
+//! this linear FE of ideal involutes).
 
 use gearfe_gear::fe::cracked::{cracked_stage, CrackedMeshStiffness};
 use gearfe_gear::fe::stage::{stage_stiffness_at, StageStiffness};
 use gearfe_gear::geometry::config::GearPipeline;
-use gearfe_lpm::stiffness_file::{
-    CrackedMesh, MeshCurve, MeshStiffness, StiffnessFile, SCHEMA_VERSION,
+use gearfe_gear::fe::stage::{pair_curves, CurveStats, CycleCurve};
+use gearfe_gear::fe::mesh_cycle::CyclePoint;
+use gearfe_stiffness::{
+    CrackedMesh, Direction, GearMesh, InputFile, MeshCurve, MeshLoadCase, Provenance,
+    StiffnessFile, ToothPair,
 };
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `gearfe stiffness`.
 #[derive(clap::Args)]
@@ -102,98 +106,95 @@ pub fn level_refine(level: &str) -> Result<f64, String> {
     }
 }
 
-/// Runs the stage and writes `stiffness.json`.
+/// Runs the stages (and the shafts and bearings) and writes `stiffness.json`.
 pub fn run(args: Args) -> Result<(), String> {
     let p = GearPipeline::load(&args.gears).map_err(|e| e.to_string())?;
-    let dir = args
-        .gears
-        .parent()
-        .map(|d| d.to_path_buf())
-        .unwrap_or_default();
     let stages: Vec<String> = if args.stage == "all" {
         p.stage.iter().map(|s| s.name.clone()).collect()
     } else {
         vec![args.stage.clone()]
     };
-    let refine = level_refine(&args.level)?;
-    let mut gear_meshes = BTreeMap::new();
-    let mut results = Vec::new();
-    let mut cracked_runs = Vec::new();
-    for name in &stages {
-        eprintln!("FE tooth stiffness of both gears of {name} …");
-        let t0 = std::time::Instant::now();
-        let s = stage_stiffness_at(&p, &dir, name, refine)?;
-        let seconds = t0.elapsed().as_secs_f64();
-        let beta = p.stage(name).map_err(|e| e.to_string())?.helix_angle_deg;
-        let (mut entry, summary) = mesh_entry(&s, beta, p.fe.as_ref().map(|f| f.force_n), seconds);
-        eprintln!("{summary} ({seconds:.1} s)");
-        if beta == 0.0 {
-            let (runs, json) = cracked_entries(&p, &dir, &s, refine)?;
-            entry.cracked = json;
-            if !runs.is_empty() {
-                cracked_runs.push((results.len(), runs));
-            }
-        }
-        gear_meshes.insert(name.clone(), with_provenance(entry, &s)?);
-        results.push(s);
-    }
-    let file = StiffnessFile {
-        schema_version: SCHEMA_VERSION,
-        source: Some(format!(
-            "gearfe stiffness --gears {} --stage {} --level {}",
-            args.gears.display(),
-            args.stage,
-            args.level
-        )),
-        gear_meshes,
-        shafts: BTreeMap::new(),
-        bearings: BTreeMap::new(),
-    };
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let command = format!(
+        "gearfe stiffness --gears {} --stage {} --level {}",
+        args.gears.display(),
+        args.stage,
+        args.level
+    );
+    gear_stages(&p, &args.gears, &stages, &args.level, &args.out, &command)?;
     let out = args.out.join("stiffness.json");
-    let json = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())?;
-    std::fs::write(&out, json).map_err(|e| format!("{}: {e}", out.display()))?;
     if args.components.as_os_str() != "none" {
         eprintln!("shafts and bearings from {} …", args.components.display());
         let c = gearfe_components::pipeline::Components::load(&args.components)
             .map_err(|e| e.to_string())?;
         let c = with_bearing_fe(c, &args.bearing_fe)?;
         let r = gearfe_components::run::run(&c).map_err(|e| e.to_string())?;
-        r.entries()
-            .write(
-                &out,
-                &format!(
-                    "gearfe stiffness --components {}",
-                    args.components.display()
-                ),
-            )
-            .map_err(|e| e.to_string())?;
-        let mut doc: serde_json::Value = serde_json::from_str(
-            &std::fs::read_to_string(&out).map_err(|e| format!("{}: {e}", out.display()))?,
-        )
-        .map_err(|e| format!("{}: {e}", out.display()))?;
-        add_component_provenance(&mut doc, &c)?;
-        let json = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
-        std::fs::write(&out, json).map_err(|e| format!("{}: {e}", out.display()))?;
-        let report = args.out.join("components.json");
-        let rep = r.report();
-        let text = serde_json::to_string_pretty(&rep).map_err(|e| e.to_string())?;
-        std::fs::write(&report, text).map_err(|e| format!("{}: {e}", report.display()))?;
+        let command = format!(
+            "gearfe stiffness --components {}",
+            args.components.display()
+        );
+        let part = components_part(&r, &c, &args.components, &command)?;
+        gearfe_stiffness::update_file(&out, part).map_err(|e| e.to_string())?;
+        let rep = write_component_files(&r, &args.out)?;
         let curves = args.out.join("bearing_curves.svg");
         super::run::bearing_plot::bearing_curves(&rep, &curves)
             .map_err(|e| format!("{}: {e}", curves.display()))?;
-        let outlines = super::bearing_deformed_plot::outlines(&r);
-        let svg = args.out.join("bearing_deformed.svg");
-        if outlines.is_empty() {
-            // No FE bearing in this run: no figure of an earlier run left behind.
-            let _ = std::fs::remove_file(&svg);
-        } else {
-            super::bearing_deformed_plot::bearing_deformed(&outlines, &svg)
-                .map_err(|e| format!("{}: {e}", svg.display()))?;
-        }
     }
+    eprintln!("→ {}", out.display());
+    Ok(())
+}
+
+/// The FE mesh stiffness of `stages` of the gear file `gears_file` (loaded as `p`) at mesh
+/// `level`: writes `out/stiffness.json` with their entries and provenance (`command`), and
+/// their tooth, mesh and cracked-mesh plots (named `<plot>_<stage>.svg` when several). The one
+/// computation of `gearfe stiffness` and of `gearfe run`'s stage parts.
+pub fn gear_stages(
+    p: &GearPipeline,
+    gears_file: &Path,
+    stages: &[String],
+    level: &str,
+    out: &Path,
+    command: &str,
+) -> Result<StiffnessFile, String> {
+    let dir = gears_file.parent().map(Path::to_path_buf).unwrap_or_default();
+    let refine = level_refine(level)?;
+    let mut file = StiffnessFile::default();
+    let mut inputs = vec![input_file(gears_file)?];
+    let mut results = Vec::new();
+    let mut cracked_runs = Vec::new();
+    for name in stages {
+        eprintln!("FE tooth stiffness of both gears of {name} …");
+        let t0 = std::time::Instant::now();
+        let s = stage_stiffness_at(p, &dir, name, refine)?;
+        let seconds = t0.elapsed().as_secs_f64();
+        let beta = p.stage(name).map_err(|e| e.to_string())?.helix_angle_deg;
+        let (mut entry, summary) = mesh_entry(&s, beta, p.fe.as_ref().map(|f| f.force_n), seconds);
+        eprintln!("{summary} ({seconds:.1} s)");
+        if beta == 0.0 {
+            let (runs, json) = cracked_entries(p, &dir, &s, refine)?;
+            entry.cracked = json;
+            for r in &runs {
+                inputs.push(input_file(Path::new(&r.tooth.mesh))?);
+            }
+            if !runs.is_empty() {
+                cracked_runs.push((results.len(), runs));
+            }
+        }
+        for m in &s.meshes {
+            inputs.push(input_file(Path::new(m))?);
+        }
+        let mesh = GearMesh {
+            direction: Direction::TransverseLineOfAction,
+            load_cases: vec![with_provenance(entry, &s)?],
+        };
+        file.gear_meshes.insert(name.clone(), mesh);
+        results.push(s);
+    }
+    file.provenance
+        .push(Provenance::new("gearfe", env!("CARGO_PKG_VERSION"), command, inputs));
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    gearfe_stiffness::write(&out.join("stiffness.json"), &file).map_err(|e| e.to_string())?;
     for st in &results {
-        for (file, plot) in [
+        for (name, plot) in [
             (
                 "tooth_stiffness",
                 super::stiffness_plot::teeth as fn(&_, &_) -> _,
@@ -201,9 +202,9 @@ pub fn run(args: Args) -> Result<(), String> {
             ("mesh_stiffness", super::stiffness_plot::mesh),
         ] {
             let path = if results.len() == 1 {
-                args.out.join(format!("{file}.svg"))
+                out.join(format!("{name}.svg"))
             } else {
-                args.out.join(format!("{file}_{}.svg", st.stage))
+                out.join(format!("{name}_{}.svg", st.stage))
             };
             plot(st, &path).map_err(|e| format!("{}: {e}", path.display()))?;
         }
@@ -211,16 +212,86 @@ pub fn run(args: Args) -> Result<(), String> {
     for (i, runs) in &cracked_runs {
         let st = &results[*i];
         let path = if results.len() == 1 {
-            args.out.join("cracked_mesh_stiffness.svg")
+            out.join("cracked_mesh_stiffness.svg")
         } else {
-            args.out
-                .join(format!("cracked_mesh_stiffness_{}.svg", st.stage))
+            out.join(format!("cracked_mesh_stiffness_{}.svg", st.stage))
         };
         super::stiffness_plot::cracked(st, runs, &path)
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
-    eprintln!("→ {}", out.display());
-    Ok(())
+    Ok(file)
+}
+
+/// The shafts and bearings of a components run as a stiffness file, with the provenance of
+/// `command`: the components file and every mesh the run read, each with its SHA-256 (also
+/// under each entry's `fe`, see [`add_component_provenance`]).
+pub fn components_part(
+    r: &gearfe_components::run::ComponentsRun,
+    c: &gearfe_components::pipeline::Components,
+    components_file: &Path,
+    command: &str,
+) -> Result<StiffnessFile, String> {
+    let mut inputs = vec![input_file(components_file)?];
+    let mut file = r.entries().to_file(Provenance::new(
+        "gearfe",
+        env!("CARGO_PKG_VERSION"),
+        command,
+        Vec::new(),
+    ));
+    add_component_provenance(&mut file, c, &mut inputs)?;
+    file.provenance[0].inputs = inputs;
+    Ok(file)
+}
+
+/// `dir/components.json` (the full shaft and bearing tables) and `dir/bearing_deformed.svg`
+/// (the FE bearings, removed when none ran); returns the report.
+pub fn write_component_files(
+    r: &gearfe_components::run::ComponentsRun,
+    dir: &Path,
+) -> Result<serde_json::Value, String> {
+    let report = dir.join("components.json");
+    let rep = r.report();
+    let text = serde_json::to_string_pretty(&rep).map_err(|e| e.to_string())?;
+    std::fs::write(&report, text).map_err(|e| format!("{}: {e}", report.display()))?;
+    let outlines = super::bearing_deformed_plot::outlines(r);
+    let svg = dir.join("bearing_deformed.svg");
+    if outlines.is_empty() {
+        // No FE bearing in this run: no figure of an earlier run left behind.
+        let _ = std::fs::remove_file(&svg);
+    } else {
+        super::bearing_deformed_plot::bearing_deformed(&outlines, &svg)
+            .map_err(|e| format!("{}: {e}", svg.display()))?;
+    }
+    Ok(rep)
+}
+
+/// A file and the SHA-256 of its bytes, for the provenance.
+fn input_file(path: &Path) -> Result<InputFile, String> {
+    Ok(InputFile {
+        file: path.display().to_string(),
+        sha256: super::run::cache::sha256_file(path)?,
+    })
+}
+
+/// A curve of the stiffness file from a mesh cycle: the combined stiffness and each tooth
+/// pair's (secant = tangent, no-load separation 0: linear FE of ideal involutes).
+fn mesh_curve(cycle: &[CyclePoint], teeth: [u32; 2]) -> MeshCurve {
+    MeshCurve {
+        pinion_angle_deg: cycle.iter().map(|c| c.pinion_angle_deg).collect(),
+        k_n_per_m: cycle.iter().map(|c| c.k_n_per_m).collect(),
+        pairs_in_contact: cycle.iter().map(|c| c.pairs_in_contact).collect(),
+        tooth_pairs: pair_curves(cycle, teeth)
+            .into_iter()
+            .map(|p| ToothPair {
+                pinion_tooth: p.pinion_tooth,
+                wheel_tooth: p.wheel_tooth,
+                first_sample: p.first_sample,
+                no_load_separation_m: vec![0.0; p.k_n_per_m.len()],
+                tangent_n_per_m: p.k_n_per_m.clone(),
+                secant_n_per_m: p.k_n_per_m,
+            })
+            .collect(),
+    }
 }
 
 /// The cracked-pinion entries of a spur stage (`gear_meshes.<stage>.cracked[]`): one per cracked
@@ -238,7 +309,7 @@ fn cracked_entries(
         return Ok((runs, Vec::new()));
     }
     let seconds = t0.elapsed().as_secs_f64();
-    let (mean_h, _, _) = s.stats(false);
+    let mean_h = s.stats(CycleCurve::IndependentPairs).mean_n_per_m;
     let mut out = Vec::new();
     for r in &runs {
         let t = &r.tooth;
@@ -285,11 +356,7 @@ fn cracked_entries(
             crack_depth_m: t.crack_depth_m,
             cracked_tooth: r.cycle_tooth,
             mean_n_per_m: mean,
-            curve: MeshCurve {
-                pinion_angle_deg: r.cycle.iter().map(|c| c.pinion_angle_deg).collect(),
-                k_n_per_m: r.cycle.iter().map(|c| c.k_n_per_m).collect(),
-                pairs_in_contact: r.cycle.iter().map(|c| c.pairs_in_contact).collect(),
-            },
+            curve: mesh_curve(&r.cycle, s.geometry.teeth),
             fe: Some(fe),
         });
         eprintln!(
@@ -312,7 +379,7 @@ fn cracked_entries(
 /// its SHA-256 (of the bytes on disk, as `gearfe run`'s cache hashes them), the element types of
 /// the model's dimension with their counts, the nodes and equations of the model, and the solver
 /// timings (assembly, the one factorization, all positions' solves).
-fn with_provenance(mut entry: MeshStiffness, s: &StageStiffness) -> Result<MeshStiffness, String> {
+fn with_provenance(mut entry: MeshLoadCase, s: &StageStiffness) -> Result<MeshLoadCase, String> {
     let mut meshes = Vec::new();
     for (gear, (file, t)) in ["pinion", "wheel"]
         .iter()
@@ -331,15 +398,20 @@ fn with_provenance(mut entry: MeshStiffness, s: &StageStiffness) -> Result<MeshS
     Ok(entry)
 }
 
-/// Provenance of the shafts' and FE bearings' meshes in a `stiffness.json` document, as for the
+/// Provenance of the shafts' and FE bearings' meshes in their entries' `fe`, as for the
 /// gears: each shaft's `fe.mesh` {file, sha256, elements}, and `sha256` and `elements` on every
-/// entry of a bearing's `fe.provenance` that names a mesh.
-pub(crate) fn add_component_provenance(
-    doc: &mut serde_json::Value,
+/// entry of a bearing's `fe.provenance` that names a mesh; each mesh is also added to `inputs`.
+fn add_component_provenance(
+    file: &mut StiffnessFile,
     c: &gearfe_components::pipeline::Components,
+    inputs: &mut Vec<InputFile>,
 ) -> Result<(), String> {
     for sh in &c.shafts {
-        let Some(fe) = doc["shafts"][&sh.name].get_mut("fe") else {
+        let Some(fe) = file
+            .shafts
+            .get_mut(&sh.name)
+            .and_then(|e| e.load_cases[0].fe.as_mut())
+        else {
             continue;
         };
         let path = c.path(&sh.mesh);
@@ -347,17 +419,27 @@ pub(crate) fn add_component_provenance(
         fe["mesh"] = serde_json::json!({
             "file": path.display().to_string(), "sha256": sha256, "elements": elements,
         });
+        inputs.push(InputFile {
+            file: path.display().to_string(),
+            sha256,
+        });
     }
-    if let Some(bearings) = doc["bearings"].as_object_mut() {
-        for entry in bearings.values_mut() {
-            let Some(list) = entry["fe"]["provenance"].as_array_mut() else {
-                continue;
-            };
-            for p in list {
-                if let Some(file) = p["mesh"].as_str().map(str::to_string) {
-                    let (sha256, elements) = mesh_file(std::path::Path::new(&file))?;
-                    p["sha256"] = sha256.into();
-                    p["elements"] = serde_json::to_value(elements).map_err(|e| e.to_string())?;
+    for entry in file.bearings.values_mut() {
+        let Some(list) = entry.load_cases[0]
+            .fe
+            .as_mut()
+            .and_then(|fe| fe["provenance"].as_array_mut())
+        else {
+            continue;
+        };
+        for p in list {
+            if let Some(mesh) = p["mesh"].as_str().map(str::to_string) {
+                let (sha256, elements) = mesh_file(Path::new(&mesh))?;
+                p["sha256"] = sha256.clone().into();
+                p["elements"] = serde_json::to_value(elements).map_err(|e| e.to_string())?;
+                let input = InputFile { file: mesh, sha256 };
+                if !inputs.contains(&input) {
+                    inputs.push(input);
                 }
             }
         }
@@ -383,18 +465,20 @@ fn mesh_file(path: &std::path::Path) -> Result<(String, BTreeMap<String, usize>)
     Ok((sha256, elements))
 }
 
-/// The `stiffness.json` entry of one stage and a one-line summary. `beta_deg` is the stage's
-/// helix angle: values are written as K_m = k_t / cos²β (the LPM applies cos²β; see the module
-/// doc); `fe` keeps the transverse values, the tooth tables and the load-sharing curve.
+/// The load case of one stage (values along the transverse line of action) and a one-line
+/// summary; `fe` keeps the tooth tables and the load-sharing curve.
 fn mesh_entry(
     s: &StageStiffness,
     beta_deg: f64,
     load_n: Option<f64>,
     seconds: f64,
-) -> (MeshStiffness, String) {
-    let to_lpm = 1.0 / beta_deg.to_radians().cos().powi(2);
-    let (mean, max, min) = s.stats(false);
-    let (smean, smax, smin) = s.stats(true);
+) -> (MeshLoadCase, String) {
+    let CurveStats {
+        mean_n_per_m: mean,
+        max_n_per_m: max,
+        min_n_per_m: min,
+    } = s.stats(CycleCurve::IndependentPairs);
+    let shared = s.stats(CycleCurve::LoadSharing);
     let helical = s.face_slices > 1;
     let method = if helical {
         "slice model of a helical stage (paper eqs 27-28): 2-D plane-strain FE of the whole transverse sections of both gears, one factorization per gear; tooth deflection = rigid motion of the tooth section through the load point; the face width in transverse slices whose contact lags by z tan(beta_b) along the line of action, each pair of each slice = series(pinion tooth, wheel tooth, Yang & Lin contact) per unit width x slice width; slices and pairs in parallel. Neglected: the coupling between slices across the face width (each slice is an independent spring), which overestimates the fluctuation"
@@ -403,14 +487,7 @@ fn mesh_entry(
     };
     let fe = serde_json::json!({
         "method": method,
-        "direction": if helical {
-            "values of the entry: normal-direction K_m = k_t / cos^2(beta) for the LPM, which applies cos^2(beta) (helix_cos_power = 2) and so uses k_t; k_t = stiffness along the transverse line of action (transverse_line_of_action below)"
-        } else {
-            "along the line of action (spur: transverse = normal plane)"
-        },
         "helix_angle_deg": beta_deg,
-        "to_lpm_factor": to_lpm,
-        "transverse_line_of_action": {"mean_n_per_m": mean, "max_n_per_m": max, "min_n_per_m": min},
         "mean": "integrated over the revolution between the jumps where pairs enter and leave (gearfe_gear::fe::mesh_cycle::cycle_mean); max and min are of the curve's samples, whose plain average differs from the mean by the sampling of those jumps (up to one step per pitch)",
         "contact_compliance_included_m_per_n": s.contact_compliance_m_per_n,
         "contact_ratio": s.contact_ratio,
@@ -418,41 +495,26 @@ fn mesh_entry(
         "base_helix_angle_deg": s.base_helix_angle_deg,
         "face_slices": s.face_slices,
         "load_sharing": {
-            "mean_n_per_m": smean * to_lpm, "max_n_per_m": smax * to_lpm, "min_n_per_m": smin * to_lpm,
-            "k_n_per_m": s.cycle.iter().map(|c| c.k_shared_n_per_m * to_lpm).collect::<Vec<_>>(),
+            "mean_n_per_m": shared.mean_n_per_m, "max_n_per_m": shared.max_n_per_m, "min_n_per_m": shared.min_n_per_m,
+            "k_n_per_m": s.cycle.iter().map(|c| c.k_shared_n_per_m).collect::<Vec<_>>(),
         },
         "teeth": s.teeth.iter().map(|t| serde_json::json!({"positions": t.positions})).collect::<Vec<_>>(),
         "timings_s": {"stage_total": seconds},
     });
-    let entry = MeshStiffness {
-        mean_n_per_m: mean * to_lpm,
-        max_n_per_m: Some(max * to_lpm),
-        min_n_per_m: Some(min * to_lpm),
-        curve: Some(MeshCurve {
-            pinion_angle_deg: s.cycle.iter().map(|c| c.pinion_angle_deg).collect(),
-            k_n_per_m: s.cycle.iter().map(|c| c.k_n_per_m * to_lpm).collect(),
-            pairs_in_contact: s.cycle.iter().map(|c| c.pairs_in_contact).collect(),
-        }),
+    let entry = MeshLoadCase {
+        pinion_torque_n_m: None,
         load_n,
-        torque_n_m: None,
+        mean_n_per_m: mean,
+        max_n_per_m: Some(max),
+        min_n_per_m: Some(min),
+        curve: Some(mesh_curve(&s.cycle, s.geometry.teeth)),
         contact_compliance_m_per_n: None, // already in the values: the LPM must not add it again
         cracked: Vec::new(),
         fe: Some(fe),
     };
     let summary = format!(
-        "{}: mean {:.4e} N/m (min {:.4e}, max {:.4e}); with load sharing {:.4e} N/m; ε_α = {:.3}, ε_β = {:.3}{}",
-        s.stage,
-        mean * to_lpm,
-        min * to_lpm,
-        max * to_lpm,
-        smean * to_lpm,
-        s.contact_ratio,
-        s.overlap_ratio,
-        if helical {
-            format!(" (normal K_m = k_t/cos²β; transverse k_t mean {mean:.4e} N/m)")
-        } else {
-            String::new()
-        }
+        "{}: mean {mean:.4e} N/m (min {min:.4e}, max {max:.4e}) along the transverse line of action; with load sharing {:.4e} N/m; ε_α = {:.3}, ε_β = {:.3}",
+        s.stage, shared.mean_n_per_m, s.contact_ratio, s.overlap_ratio,
     );
     (entry, summary)
 }

@@ -106,10 +106,10 @@ pub struct OperatingPoint {
     /// Tangent dF/dδ, [[xx, xy], [yx, yy]] (N/m).
     pub tangent_n_per_m: [[f64; 2]; 2],
     /// Eqs 31–32: √(F_x² + F_y²) / |δ| (N/m).
-    pub eq31_n_per_m: f64,
+    pub secant_n_per_m: f64,
     /// Eqs 33–34: F_x/δ_x, F_y/δ_y of the same combined load (N/m); `None` (null) where the
     /// operating force has no component along that axis (0/δ: no stiffness is defined there).
-    pub eq33_34_n_per_m: [Option<f64>; 2],
+    pub axis_secant_n_per_m: [Option<f64>; 2],
 }
 
 /// One roller phase: operating point and curve.
@@ -168,10 +168,10 @@ pub fn phase_curve(
         force_n: op.force_n,
         displacement_m: d,
         tangent_n_per_m: kop,
-        eq31_n_per_m: m / dmag,
+        secant_n_per_m: m / dmag,
         // F_i / δ_i, undefined for an axis the force has no component on: an operating force
         // along y gave k_x = 0/0 = NaN (or 0/1e-20 = 0), written to the Table 5 comparison.
-        eq33_34_n_per_m: [0, 1].map(|i| {
+        axis_secant_n_per_m: [0, 1].map(|i| {
             let k = op.force_n[i] / d[i];
             (op.force_n[i] != 0.0 && k.is_finite()).then_some(k)
         }),

@@ -91,6 +91,20 @@ pub struct CyclePoint {
     pub k_shared_n_per_m: f64,
     /// Pairs in contact.
     pub pairs_in_contact: u32,
+    /// The tooth pairs in contact, by the pitch they entered at; their stiffnesses sum to
+    /// `k_n_per_m`.
+    #[serde(skip)]
+    pub pairs: Vec<PairPoint>,
+}
+
+/// One tooth pair of a [`CyclePoint`]: the pair that entered the mesh at pitch `entered`
+/// (0 = the pair entering at pinion angle 0; pinion tooth `entered mod z₁`, wheel tooth
+/// `entered mod z₂`) and its stiffness as an independent pair (pinion tooth, wheel tooth and
+/// contact in series, eq 23; summed over the slices of a helical stage, eq 27).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PairPoint {
+    pub entered: i64,
+    pub k_n_per_m: f64,
 }
 
 /// The tooth (healthy or cracked) that enters the mesh at pitch `m` on a gear of `zg` teeth.
@@ -253,7 +267,7 @@ pub fn mesh_cycle_sliced(
     for step in 0..n {
         let phi = step as f64 * 2.0 * std::f64::consts::PI / n as f64;
         let (mut k_indep, mut k_shared) = (0.0, 0.0);
-        let mut teeth: Vec<i64> = Vec::new();
+        let mut pairs: Vec<PairPoint> = Vec::new();
         for sl in slices {
             let x = instant(
                 geom,
@@ -264,15 +278,23 @@ pub fn mesh_cycle_sliced(
             );
             k_indep += sl.weight * x.k_indep;
             k_shared += sl.weight * x.k_shared;
-            teeth.extend(x.teeth);
+            for (entered, k) in x.pairs {
+                match pairs.iter_mut().find(|p| p.entered == entered) {
+                    Some(p) => p.k_n_per_m += sl.weight * k,
+                    None => pairs.push(PairPoint {
+                        entered,
+                        k_n_per_m: sl.weight * k,
+                    }),
+                }
+            }
         }
-        teeth.sort_unstable();
-        teeth.dedup();
+        pairs.sort_by_key(|p| p.entered);
         out.push(CyclePoint {
             pinion_angle_deg: phi.to_degrees(),
             k_n_per_m: k_indep,
             k_shared_n_per_m: k_shared,
-            pairs_in_contact: teeth.len() as u32,
+            pairs_in_contact: pairs.len() as u32,
+            pairs,
         });
     }
     Ok(out)
@@ -280,11 +302,11 @@ pub fn mesh_cycle_sliced(
 
 /// The pairs of one transverse section in contact after rolling `travelled` along the line of
 /// action, their stiffness as independent pairs and with load sharing, and which pinion teeth
-/// (counted from the one entering at φ = 0) carry them.
+/// (counted from the one entering at φ = 0) carry them, each with its own stiffness.
 struct Instant {
     k_indep: f64,
     k_shared: f64,
-    teeth: Vec<i64>,
+    pairs: Vec<(i64, f64)>,
 }
 
 fn instant(
@@ -348,7 +370,11 @@ fn instant(
     Instant {
         k_indep,
         k_shared,
-        teeth: pairs.iter().map(|p| p.1).collect(),
+        pairs: pairs
+            .iter()
+            .enumerate()
+            .map(|(p, &(_, m))| (m, 1.0 / c[p][p]))
+            .collect(),
     }
 }
 

@@ -72,26 +72,92 @@ impl StageStiffness {
         )
     }
 
-    /// (mean, max, min) of the independent-pairs curve (eqs 23–24), or of the load-sharing
+    /// Mean, max and min of the independent-pairs curve (eqs 23–24) or of the load-sharing
     /// one: the integrated mean, and max and min of the samples.
-    pub fn stats(&self, shared: bool) -> (f64, f64, f64) {
+    pub fn stats(&self, curve: CycleCurve) -> CurveStats {
         let v: Vec<f64> = self
             .cycle
             .iter()
-            .map(|p| {
-                if shared {
-                    p.k_shared_n_per_m
-                } else {
-                    p.k_n_per_m
-                }
+            .map(|p| match curve {
+                CycleCurve::LoadSharing => p.k_shared_n_per_m,
+                CycleCurve::IndependentPairs => p.k_n_per_m,
             })
             .collect();
-        (
-            self.cycle_mean_n_per_m[usize::from(shared)],
-            v.iter().copied().fold(f64::MIN, f64::max),
-            v.iter().copied().fold(f64::MAX, f64::min),
-        )
+        let index = match curve {
+            CycleCurve::IndependentPairs => 0,
+            CycleCurve::LoadSharing => 1,
+        };
+        CurveStats {
+            mean_n_per_m: self.cycle_mean_n_per_m[index],
+            max_n_per_m: v.iter().copied().fold(f64::MIN, f64::max),
+            min_n_per_m: v.iter().copied().fold(f64::MAX, f64::min),
+        }
     }
+
+    /// Each tooth pair's curve over the revolution ([`pair_curves`] of the cycle).
+    pub fn pair_curves(&self) -> Vec<PairCurve> {
+        pair_curves(&self.cycle, self.geometry.teeth)
+    }
+}
+
+/// The two curves of a mesh cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CycleCurve {
+    /// Independent pairs in parallel (eqs 23–24; 27–28 for helical).
+    IndependentPairs,
+    /// With load sharing through the rims.
+    LoadSharing,
+}
+
+/// Mean (integrated between the jumps), max and min (of the samples) of one curve, N/m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveStats {
+    pub mean_n_per_m: f64,
+    pub max_n_per_m: f64,
+    pub min_n_per_m: f64,
+}
+
+/// One tooth pair over the samples of a mesh cycle where it is in contact: samples
+/// `first_sample .. first_sample + k_n_per_m.len()`, its stiffness as an independent pair
+/// (0 at a sample inside that range where it is not in contact).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PairCurve {
+    /// Pinion tooth (0 = the tooth entering the mesh at pinion angle 0).
+    pub pinion_tooth: u32,
+    /// Wheel tooth (0 = the tooth meeting pinion tooth 0).
+    pub wheel_tooth: u32,
+    pub first_sample: usize,
+    pub k_n_per_m: Vec<f64>,
+}
+
+/// The tooth pairs of `cycle` (a stage of `teeth` = [z₁, z₂]), in the order they enter: the
+/// per-pair values of the cycle's points ([`super::mesh_cycle::PairPoint`]), which sum to its
+/// `k_n_per_m` at every sample.
+pub fn pair_curves(cycle: &[CyclePoint], teeth: [u32; 2]) -> Vec<PairCurve> {
+    let mut span: std::collections::BTreeMap<i64, (usize, usize)> = Default::default();
+    for (i, c) in cycle.iter().enumerate() {
+        for p in &c.pairs {
+            span.entry(p.entered)
+                .and_modify(|s| s.1 = i)
+                .or_insert((i, i));
+        }
+    }
+    span.into_iter()
+        .map(|(entered, (first, last))| PairCurve {
+            pinion_tooth: entered.rem_euclid(i64::from(teeth[0])) as u32,
+            wheel_tooth: entered.rem_euclid(i64::from(teeth[1])) as u32,
+            first_sample: first,
+            k_n_per_m: cycle[first..=last]
+                .iter()
+                .map(|c| {
+                    c.pairs
+                        .iter()
+                        .find(|p| p.entered == entered)
+                        .map_or(0.0, |p| p.k_n_per_m)
+                })
+                .collect(),
+        })
+        .collect()
 }
 
 /// The whole-gear 2-D mesh of gear `g` of `stage` at mesh level `refine` (the model used for

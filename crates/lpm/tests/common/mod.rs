@@ -2,9 +2,8 @@
 //! results — for the checks of the response only).
 #![allow(dead_code)]
 
-use gearfe_lpm::stiffness_file::{CrackedMesh, MeshCurve, MeshStiffness, StiffnessFile};
+use gearfe_lpm::stiffness_file::{CrackedMesh, Direction, MeshCurve, MeshStiffness, StiffnessFile};
 use gearfe_lpm::Pipeline;
-use std::collections::BTreeMap;
 use std::path::Path;
 
 pub fn paper() -> Pipeline {
@@ -54,6 +53,7 @@ pub fn synthetic_curve(k0: f64, loss: f64) -> MeshCurve {
         pinion_angle_deg: a,
         k_n_per_m: k,
         pairs_in_contact: pairs,
+        tooth_pairs: Vec::new(),
     }
 }
 
@@ -87,26 +87,31 @@ pub fn synthetic_file(mean_k: f64, depths: &[f64]) -> StiffnessFile {
             }
         })
         .collect();
-    let mut gm = BTreeMap::new();
-    gm.insert(
+    let mut doc = gearfe_stiffness::StiffnessFile {
+        provenance: vec![gearfe_stiffness::Provenance::new(
+            "gearfe tests",
+            env!("CARGO_PKG_VERSION"),
+            "SYNTHETIC test curves (crates/lpm/tests/common), not FE results",
+            Vec::new(),
+        )],
+        ..Default::default()
+    };
+    doc.gear_meshes.insert(
         "stage2".to_string(),
-        MeshStiffness {
-            mean_n_per_m: mean(&healthy),
-            max_n_per_m: None,
-            min_n_per_m: None,
-            curve: Some(healthy),
-            load_n: None,
-            torque_n_m: None,
-            contact_compliance_m_per_n: None,
-            cracked,
-            fe: None,
+        gearfe_stiffness::GearMesh {
+            direction: Direction::NormalToFlank,
+            load_cases: vec![MeshStiffness {
+                mean_n_per_m: mean(&healthy),
+                max_n_per_m: None,
+                min_n_per_m: None,
+                curve: Some(healthy),
+                load_n: None,
+                pinion_torque_n_m: None,
+                contact_compliance_m_per_n: None,
+                cracked,
+                fe: None,
+            }],
         },
     );
-    StiffnessFile {
-        schema_version: 1,
-        source: Some("SYNTHETIC test curves (crates/lpm/tests/common), not FE results".into()),
-        gear_meshes: gm,
-        shafts: BTreeMap::new(),
-        bearings: BTreeMap::new(),
-    }
+    StiffnessFile::from_document(doc, "synthetic", None).unwrap()
 }

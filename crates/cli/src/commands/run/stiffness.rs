@@ -2,11 +2,12 @@
 //!
 //! The parts are the gear stages of the rig file and the shafts and bearings. Each part writes a
 //! valid `stiffness.json` of its own entries into its folder — a stage into
-//! `DIR/stiffness/<stage>/` as `gearfe stiffness --stage S --components none` would (with its
-//! tooth and mesh plots), the shafts and bearings into `DIR/stiffness/components/` (with
-//! `components.json`, their full tables) — and its cache key ([`super::cache`]) last. A part
-//! whose key is unchanged is not recomputed. `DIR/stiffness.json`, the file the LPM reads, is
-//! the union of the parts.
+//! `DIR/stiffness/<stage>/` by the computation of `gearfe stiffness --stage S`
+//! ([`gear_stages`], with its tooth and mesh plots), the shafts and bearings into
+//! `DIR/stiffness/components/` ([`components_part`], with `components.json`, their full
+//! tables) — and its cache key ([`super::cache`]) last. A part whose key is unchanged is not
+//! recomputed. `DIR/stiffness.json`, the file the LPM reads, is the typed merge of the parts
+//! (`gearfe_stiffness`; no entry may come from two parts).
 
 use super::cache::{cache_key, invalidate, store_key, stored_key, CacheKey};
 use super::rig::Rig;
@@ -16,7 +17,11 @@ use gearfe_components::bearing::phases;
 use gearfe_components::pipeline::Components;
 use gearfe_gear::fe::cracked::crack_meshes_for_level;
 use gearfe_gear::fe::stage::model_mesh;
+use crate::commands::stiffness::{
+    components_part, gear_stages, level_refine, write_component_files,
+};
 use gearfe_lpm::stiffness_file::StiffnessFile;
+use gearfe_stiffness::{OnConflict, Provenance};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -83,7 +88,7 @@ fn components_key(rig: &Rig) -> Result<CacheKey, String> {
 /// Other meshes of the stage (3-D sectors, other levels, strip studies) do not key it.
 fn stage_key(rig: &Rig, stage: &str) -> Result<CacheKey, String> {
     let dir = rig.gears_dir();
-    let refine = super::super::stiffness::level_refine(&rig.level)?;
+    let refine = level_refine(&rig.level)?;
     let mut files = vec![rig.gears_file.clone()];
     for g in 0..2 {
         let read = model_mesh(&rig.gears, stage, g, refine)
@@ -108,11 +113,6 @@ fn stage_key(rig: &Rig, stage: &str) -> Result<CacheKey, String> {
 fn read_json(path: &Path) -> Result<serde_json::Value, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
-}
-
-fn write_json(path: &Path, v: &serde_json::Value) -> Result<(), String> {
-    let text = serde_json::to_string_pretty(v).map_err(|e| e.to_string())?;
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Runs `compute` into `dir` unless `dir/cache.json` holds `key` and every file of `outputs`
@@ -152,30 +152,6 @@ fn cached(
     })
 }
 
-/// Adds the entries of the part file `doc` to `merged`.
-fn union(
-    merged: &mut serde_json::Value,
-    doc: &serde_json::Value,
-    part: &Path,
-) -> Result<(), String> {
-    for key in ["gear_meshes", "shafts", "bearings"] {
-        if let Some(m) = doc.get(key).and_then(|v| v.as_object()) {
-            let slot = merged[key]
-                .as_object_mut()
-                .ok_or_else(|| format!("{key} must be an object"))?;
-            for (k, v) in m {
-                if slot.insert(k.clone(), v.clone()).is_some() {
-                    return Err(format!(
-                        "{}: {key}.{k} is also written by another part",
-                        part.display()
-                    ));
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
 /// Computes (or reuses) every part and writes `out/stiffness.json`.
 pub fn stiffness(rig: &Rig, out: &Path, force: bool) -> Result<StiffnessRun, String> {
     let root = out.join("stiffness");
@@ -191,14 +167,20 @@ pub fn stiffness(rig: &Rig, out: &Path, force: bool) -> Result<StiffnessRun, Str
             &["stiffness.json"],
             force,
             || {
-                super::super::stiffness::run(super::super::stiffness::Args {
-                    gears: rig.gears_file.clone(),
-                    stage: stage.clone(),
-                    out: dir.clone(),
-                    components: PathBuf::from("none"),
-                    level: rig.level.clone(),
-                    bearing_fe: "none".into(),
-                })
+                let command = format!(
+                    "gearfe run {} --level {}: stage {stage}",
+                    rig.file.display(),
+                    rig.level
+                );
+                gear_stages(
+                    &rig.gears,
+                    &rig.gears_file,
+                    std::slice::from_ref(stage),
+                    &rig.level,
+                    &dir,
+                    &command,
+                )
+                .map(|_| ())
             },
         )?);
         part_files.push(dir.join("stiffness.json"));
@@ -215,37 +197,37 @@ pub fn stiffness(rig: &Rig, out: &Path, force: bool) -> Result<StiffnessRun, Str
         || {
             let components = rig.components_for_level();
             let c = gearfe_components::run::run(&components).map_err(|e| e.to_string())?;
-            let mut doc = c
-                .entries()
-                .merge(None, &source)
+            let part = components_part(&c, &components, &rig.components_file, &source)?;
+            gearfe_stiffness::write(&dir.join("stiffness.json"), &part)
                 .map_err(|e| e.to_string())?;
-            super::super::stiffness::add_component_provenance(&mut doc, &components)?;
-            write_json(&dir.join("stiffness.json"), &doc)?;
-            let outlines = crate::commands::bearing_deformed_plot::outlines(&c);
-            let svg = dir.join(DEFORMED_SVG);
-            if outlines.is_empty() {
-                // No FE bearing at this level: no figure of an earlier run left behind.
-                let _ = std::fs::remove_file(&svg);
-            } else {
-                crate::commands::bearing_deformed_plot::bearing_deformed(&outlines, &svg)
-                    .map_err(|e| format!("{}: {e}", svg.display()))?;
-            }
-            write_json(&dir.join("components.json"), &c.report())
+            write_component_files(&c, &dir).map(|_| ())
         },
     )?);
     part_files.push(dir.join("stiffness.json"));
 
-    let mut merged = serde_json::json!({
-        "schema_version": gearfe_lpm::stiffness_file::SCHEMA_VERSION,
-        "source": format!("gearfe run {} (level {})", rig.file.display(), rig.level),
-        "gear_meshes": {}, "shafts": {}, "bearings": {},
-    });
+    let mut merged = gearfe_stiffness::StiffnessFile {
+        provenance: vec![Provenance::new(
+            "gearfe",
+            env!("CARGO_PKG_VERSION"),
+            &format!("gearfe run {} --level {}", rig.file.display(), rig.level),
+            Vec::new(),
+        )],
+        ..Default::default()
+    };
     for f in &part_files {
-        union(&mut merged, &read_json(f)?, f)?;
+        let part = gearfe_stiffness::load(f).map_err(|e| e.to_string())?;
+        merged
+            .merge(part, &f.display().to_string(), OnConflict::Refuse)
+            .map_err(|e| e.to_string())?;
     }
     let file = out.join("stiffness.json");
-    write_json(&file, &merged)?;
-    let content = StiffnessFile::load(&file).map_err(|e| e.to_string())?;
+    gearfe_stiffness::write(&file, &merged).map_err(|e| e.to_string())?;
+    let content = StiffnessFile::from_document(
+        merged,
+        &file.display().to_string(),
+        Some(rig.operating.torque_n_m),
+    )
+    .map_err(|e| e.to_string())?;
     let bearing_deformed_svg = dir
         .join(DEFORMED_SVG)
         .is_file()

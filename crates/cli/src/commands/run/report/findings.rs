@@ -1,7 +1,7 @@
 //! Section 4 of the report: what changed and why, in plain words, each finding computed from
 //! the inputs and results.
 
-use super::stiffness::{analytic_meshes, transverse_mean};
+use super::stiffness::{analytic_meshes, normal_mean, transverse_mean};
 use super::Report;
 use gearfe_components::pipeline::SegmentRole;
 use std::fmt::Write as _;
@@ -18,7 +18,7 @@ pub(super) fn findings_section(r: &Report, s: &mut String) {
                 s,
                 "- **{}**: the FE mesh stiffness is {:.0}× the paper's{}.",
                 m.name,
-                fe.mean_n_per_m / m.k_n_per_m,
+                normal_mean(r, m).unwrap_or(fe.mean_n_per_m) / m.k_n_per_m,
                 analytic
                     .iter()
                     .find(|(k, _)| k == &m.name)

@@ -7,20 +7,51 @@ use crate::commands::run::rig::Rig;
 use gearfe_gear::analytic::rig::{rig_row, rig_stages, RigRow};
 use std::fmt::Write as _;
 
-/// The analytical rows (PEM, ISO 6336) of the gear stages, by stage key.
+/// The analytical rows (PEM, ISO 6336) of the gear stages, by the stage's name in the gear
+/// file (the stage of the same tooth numbers).
 pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<RigRow, String>)> {
     match rig_stages(&rig.gears) {
-        Ok(stages) => ["stage1", "stage2"]
+        Ok(stages) => stages
             .iter()
-            .zip(stages)
-            .map(|(k, s)| {
+            .map(|s| {
+                let key = rig
+                    .gears
+                    .stage
+                    .iter()
+                    .find(|g| g.teeth == [s.teeth.0, s.teeth.1])
+                    .map(|g| g.name.clone())
+                    .unwrap_or_else(|| s.name.to_string());
                 // The loop torque on each pinion (in the paper's rig both sit on the input shaft).
-                let row = rig_row(&s, rig.operating.torque_n_m).map_err(|e| e.to_string());
-                (k.to_string(), row)
+                let row = rig_row(s, rig.operating.torque_n_m).map_err(|e| e.to_string());
+                (key, row)
             })
             .collect(),
         Err(e) => vec![("all".into(), Err(e.to_string()))],
     }
+}
+
+/// The FE value `k` of mesh `m` normal to the flank, comparable with the paper's Table 2 K_m
+/// (`k_t / cosⁿβ` of a transverse FE value, n the LPM file's `helix_cos_power`).
+fn normal(r: &Report, m: &gearfe_lpm::pipeline::MeshSpec, k: f64) -> f64 {
+    let direction = r
+        .stiffness
+        .content
+        .mesh_directions
+        .get(&m.name)
+        .copied()
+        .unwrap_or(gearfe_lpm::stiffness_file::Direction::NormalToFlank);
+    gearfe_lpm::stiffness_file::normal_to_flank(
+        k,
+        direction,
+        m.helix_angle_deg,
+        r.modal.paper_pipeline.options.helix_cos_power,
+    )
+}
+
+/// The FE mean of mesh `m` normal to the flank (see [`normal`]), if the FE computed it.
+pub(super) fn normal_mean(r: &Report, m: &gearfe_lpm::pipeline::MeshSpec) -> Option<f64> {
+    let fe = r.stiffness.content.gear_meshes.get(&m.name)?;
+    Some(normal(r, m, fe.mean_n_per_m))
 }
 
 /// The FE mean on the transverse line of action: `fe.transverse_line_of_action` of a helical
@@ -70,14 +101,14 @@ pub(super) fn stiffness_section(r: &Report, s: &mut String) {
     let _ = writeln!(s, "### Gear meshes (N/m, along the line of action)\n");
     let _ = writeln!(
         s,
-        "The LPM input is in the LPM's convention: for a helical mesh the normal-direction K_m = \
-         k_t / cos²β, which the LPM's cos²β turns back into the transverse k_t (FE_t), the value \
-         comparable with ISO and the PEM. ISO's c_γα includes its factor C_M (ISO 6336-1: 0.8) for real gears' \
+        "The FE computes the transverse line-of-action stiffness k_t (FE_t), which the LPM uses \
+         as it is and which is comparable with ISO and the PEM; beside the paper's Table 2 K_m \
+         (normal to the flank) it is shown as K_m = k_t / cos²β. ISO's c_γα includes its factor C_M (ISO 6336-1: 0.8) for real gears' \
          deviations; an ideal FE model is compared with c_γα / C_M (ISO's theoretical value).\n"
     );
     let _ = writeln!(
         s,
-        "| mesh | FE mean (LPM input) | FE min / max | FE on the transverse line of action | paper | ISO c_γα·b | ISO c_γα·b / C_M | PEM mean (plane strain) | FE/paper | FE_t/(ISO/C_M) | FE_t/PEM |\n|---|---|---|---|---|---|---|---|---|---|---|"
+        "| mesh | FE mean K_m (normal) | FE min / max (normal) | FE on the transverse line of action | paper | ISO c_γα·b | ISO c_γα·b / C_M | PEM mean (plane strain) | FE/paper | FE_t/(ISO/C_M) | FE_t/PEM |\n|---|---|---|---|---|---|---|---|---|---|---|"
     );
     let analytic = analytic_meshes(rig);
     for m in &paper.meshes {
@@ -89,7 +120,7 @@ pub(super) fn stiffness_section(r: &Report, s: &mut String) {
         let iso = row.map(|r| r.iso_n_per_m());
         let iso_th = row.map(|r| r.iso_n_per_m() / r.iso.c_m);
         let pem = row.map(|r| r.pem_plane_strain.mean);
-        let fe_mean = fe.map(|f| f.mean_n_per_m);
+        let fe_mean = normal_mean(r, m);
         let fe_t = fe.map(transverse_mean);
         let _ = writeln!(
             s,
@@ -98,7 +129,11 @@ pub(super) fn stiffness_section(r: &Report, s: &mut String) {
             fe_mean
                 .map(e4)
                 .unwrap_or_else(|| "not computed (paper value kept)".into()),
-            fe.and_then(|f| Some(format!("{} / {}", e4(f.min_n_per_m?), e4(f.max_n_per_m?))))
+            fe.and_then(|f| Some(format!(
+                "{} / {}",
+                e4(normal(r, m, f.min_n_per_m?)),
+                e4(normal(r, m, f.max_n_per_m?))
+            )))
                 .unwrap_or_else(|| "—".into()),
             opt(fe_t),
             e4(m.k_n_per_m),
@@ -263,7 +298,7 @@ pub(super) fn ratio_groups(r: &Report) -> Vec<Group> {
         g.push(Group {
             label: m.name.clone(),
             values: vec![
-                q(entry.map(|x| x.mean_n_per_m), Some(m.k_n_per_m)),
+                q(normal_mean(r, m), Some(m.k_n_per_m)),
                 q(entry.map(transverse_mean), iso_th),
             ],
         });
