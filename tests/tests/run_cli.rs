@@ -200,7 +200,8 @@ fn run_chain_cache_and_sensitivity() {
         s3.contains("stiffness of shafts and bearings: cached"),
         "{s3}"
     );
-    let k3 = json(&out.join("stiffness.json"))["gear_meshes"]["stage2"]["load_cases"][0]["mean_n_per_m"]
+    let k3 = json(&out.join("stiffness.json"))["gear_meshes"]["stage2"]["load_cases"][0]
+        ["mean_n_per_m"]
         .as_f64()
         .unwrap();
     assert_eq!(k3, k, "the same mesh content gives the same stiffness");

@@ -92,7 +92,10 @@ fn stiffness_of_both_stages_along_the_transverse_line_of_action() {
         let e = &s["gear_meshes"][name]["load_cases"][0];
         let fe = &e["fe"];
         assert_eq!(fe["helix_angle_deg"].as_f64().unwrap(), beta);
-        assert!(fe.get("to_lpm_factor").is_none(), "{name}: no K_m = k_t/cos²β round trip");
+        assert!(
+            fe.get("to_lpm_factor").is_none(),
+            "{name}: no K_m = k_t/cos²β round trip"
+        );
         let mean = e["mean_n_per_m"].as_f64().unwrap();
         // The tooth pairs' secants sum to the combined curve at every sample.
         let k = e["curve"]["k_n_per_m"].as_array().unwrap();
@@ -102,7 +105,10 @@ fn stiffness_of_both_stages_along_the_transverse_line_of_action() {
             for (i, v) in p["secant_n_per_m"].as_array().unwrap().iter().enumerate() {
                 sum[first + i] += v.as_f64().unwrap();
             }
-            assert_eq!(p["secant_n_per_m"], p["tangent_n_per_m"], "{name}: linear FE");
+            assert_eq!(
+                p["secant_n_per_m"], p["tangent_n_per_m"],
+                "{name}: linear FE"
+            );
         }
         for (a, b) in sum.iter().zip(k) {
             let b = b.as_f64().unwrap();

@@ -529,7 +529,10 @@ fn cracked_fe_against_the_fracture_mechanics_crack_model() {
 fn cracked_mesh_stiffness_over_one_revolution() {
     let (s, cracked) = runs();
     let steps = pipeline().fe.clone().unwrap().steps_per_pitch;
-    let CurveStats { mean_n_per_m: mean_h, .. } = s.stats(CycleCurve::IndependentPairs);
+    let CurveStats {
+        mean_n_per_m: mean_h,
+        ..
+    } = s.stats(CycleCurve::IndependentPairs);
     let mut last = mean_h;
     for c in cracked {
         assert_eq!(c.cycle.len(), s.cycle.len());

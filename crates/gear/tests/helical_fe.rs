@@ -101,8 +101,16 @@ fn helical_stage_mesh_stiffness_against_iso_6336() {
     .unwrap();
     let k_iso = iso.mesh_stiffness_n_per_m(st.face_width_m * 1e3);
     let k_iso_th = k_iso / iso.c_m;
-    let CurveStats { mean_n_per_m: mean, max_n_per_m: max, min_n_per_m: min } = s.stats(CycleCurve::IndependentPairs);
-    let CurveStats { mean_n_per_m: shared, max_n_per_m: smax, min_n_per_m: smin } = s.stats(CycleCurve::LoadSharing);
+    let CurveStats {
+        mean_n_per_m: mean,
+        max_n_per_m: max,
+        min_n_per_m: min,
+    } = s.stats(CycleCurve::IndependentPairs);
+    let CurveStats {
+        mean_n_per_m: shared,
+        max_n_per_m: smax,
+        min_n_per_m: smin,
+    } = s.stats(CycleCurve::LoadSharing);
     let cos2 = st.helix_angle_deg.to_radians().cos().powi(2);
     eprintln!(
         "stage 1 slice model (transverse): mean {mean:.4e} N/m (min {min:.4e}, max {max:.4e}, fluctuation {:.2} %), load sharing {shared:.4e} ({smin:.4e} … {smax:.4e}); ISO c_γα·b {k_iso:.4e} (C_M = {}), theoretical {k_iso_th:.4e}: FE/ISO_th {:.3}, shared/ISO_th {:.3}, FE/ISO {:.3}; normal K_m = k/cos²β = {:.4e} (/ISO_th {:.3})",
@@ -196,7 +204,9 @@ fn the_number_of_slices_is_converged() {
     assert!((n2 / n4 - 1.0).abs() < 2e-3, "min {n2} vs {n4}");
     // The stage's mean is integrated between the jumps (fe::mesh_cycle::cycle_mean); the
     // 200 slices at 50 steps per pitch sample it to within their smoothing (measured 1.0e-4).
-    let CurveStats { mean_n_per_m: m, .. } = s.stats(CycleCurve::IndependentPairs);
+    let CurveStats {
+        mean_n_per_m: m, ..
+    } = s.stats(CycleCurve::IndependentPairs);
     assert!(
         (m / m2 - 1.0).abs() < 5e-4,
         "the pipeline's 200 slices: {m} vs {m2}"
@@ -224,7 +234,11 @@ fn slicing_smooths_the_transverse_section_and_keeps_its_mean() {
     }];
     let (ms, _, _) = stats(&s.cycle_with(&one, 1000).unwrap(), false);
     let (_, xs, ns) = stats(&s.cycle_with(&one, 50).unwrap(), false);
-    let CurveStats { mean_n_per_m: mh, max_n_per_m: xh, min_n_per_m: nh } = s.stats(CycleCurve::IndependentPairs);
+    let CurveStats {
+        mean_n_per_m: mh,
+        max_n_per_m: xh,
+        min_n_per_m: nh,
+    } = s.stats(CycleCurve::IndependentPairs);
     let (fs, fh) = ((xs - ns) / ms, (xh - nh) / mh);
     eprintln!(
         "transverse section alone: mean {ms:.4e}, fluctuation {:.1} %; sliced: mean {mh:.4e}, fluctuation {:.2} %",

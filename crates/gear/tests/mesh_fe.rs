@@ -52,8 +52,15 @@ fn spur_stage_mesh_stiffness_against_iso_6336() {
     .unwrap();
     let k_iso = iso.mesh_stiffness_n_per_m(st.face_width_m * 1e3);
     let k_iso_th = k_iso / iso.c_m;
-    let CurveStats { mean_n_per_m: mean, max_n_per_m: max, min_n_per_m: min } = s.stats(CycleCurve::IndependentPairs);
-    let CurveStats { mean_n_per_m: shared, .. } = s.stats(CycleCurve::LoadSharing);
+    let CurveStats {
+        mean_n_per_m: mean,
+        max_n_per_m: max,
+        min_n_per_m: min,
+    } = s.stats(CycleCurve::IndependentPairs);
+    let CurveStats {
+        mean_n_per_m: shared,
+        ..
+    } = s.stats(CycleCurve::LoadSharing);
     eprintln!(
         "FE mean {mean:.4e} N/m (min {min:.4e}, max {max:.4e}), load sharing {shared:.4e}; ISO c_γα·b {k_iso:.4e} (C_M = {}), theoretical {k_iso_th:.4e}: FE/ISO_th {:.3}, shared/ISO_th {:.3}, FE/ISO {:.3}",
         iso.c_m,

@@ -108,7 +108,13 @@ impl StiffnessFile {
             torque_n_m,
             file,
         )?;
-        let shafts = choose(&document.shafts, |s| &s.load_cases, "shafts", torque_n_m, file)?;
+        let shafts = choose(
+            &document.shafts,
+            |s| &s.load_cases,
+            "shafts",
+            torque_n_m,
+            file,
+        )?;
         let bearings = choose(
             &document.bearings,
             |b| &b.load_cases,
@@ -181,10 +187,18 @@ impl StiffnessFile {
 /// paper's Table 2 K_m), for a mesh of helix angle `helix_angle_deg` and the LPM's
 /// `helix_cos_power` n: `k / cosⁿβ` for a transverse value, `k` for a normal one. The inverse
 /// of the projection the LPM applies to a normal value.
-pub fn normal_to_flank(k: f64, direction: Direction, helix_angle_deg: f64, helix_cos_power: u32) -> f64 {
+pub fn normal_to_flank(
+    k: f64,
+    direction: Direction,
+    helix_angle_deg: f64,
+    helix_cos_power: u32,
+) -> f64 {
     match direction {
         Direction::TransverseLineOfAction => {
-            k / helix_angle_deg.to_radians().cos().powi(helix_cos_power as i32)
+            k / helix_angle_deg
+                .to_radians()
+                .cos()
+                .powi(helix_cos_power as i32)
         }
         _ => k,
     }

@@ -69,7 +69,10 @@ fn stiffness_override_and_contact_compliance_in_series() {
 fn stiffness_file_errors() {
     let mut p = Pipeline::parse(&paper_text(), "paper").unwrap();
     let cases = [
-        (r#"{"schema_version":3}"#, "schema_version: expected 1 or 2, got 3"),
+        (
+            r#"{"schema_version":3}"#,
+            "schema_version: expected 1 or 2, got 3",
+        ),
         (
             r#"{"schema_version":1,"shafts":{"nope":{"torsional_n_m_per_rad":1.0}}}"#,
             "shafts.nope",

@@ -613,7 +613,9 @@ fn synthetic_fixture_is_current() {
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/stiffness_synthetic_cracked.json"
     );
-    let text = serde_json::to_string(&common::synthetic_file(PAPER_K2, &depths()).document).unwrap() + "\n";
+    let text = serde_json::to_string(&common::synthetic_file(PAPER_K2, &depths()).document)
+        .unwrap()
+        + "\n";
     if std::env::var("REGENERATE_FIXTURES").is_ok() {
         std::fs::write(path, &text).unwrap();
     }

@@ -153,9 +153,11 @@ fn v1_fixtures_convert_to_v2() {
     // The same synthetic file written as version 2 (by crates/lpm/tests/common) holds the
     // same entries.
     let v2 = load(&fixture("stiffness_synthetic_cracked.json")).unwrap();
-    assert!(std::fs::read_to_string(fixture("stiffness_synthetic_cracked.json"))
-        .unwrap()
-        .contains("\"schema_version\":2"));
+    assert!(
+        std::fs::read_to_string(fixture("stiffness_synthetic_cracked.json"))
+            .unwrap()
+            .contains("\"schema_version\":2")
+    );
     assert_eq!(v2.gear_meshes, c.gear_meshes);
     // The converted file writes and reads back as version 2.
     let path = tmp("v1");

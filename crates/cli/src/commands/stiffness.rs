@@ -16,10 +16,10 @@
 //! this linear FE of ideal involutes).
 
 use gearfe_gear::fe::cracked::{cracked_stage, CrackedMeshStiffness};
+use gearfe_gear::fe::mesh_cycle::CyclePoint;
+use gearfe_gear::fe::stage::{pair_curves, CurveStats, CycleCurve};
 use gearfe_gear::fe::stage::{stage_stiffness_at, StageStiffness};
 use gearfe_gear::geometry::config::GearPipeline;
-use gearfe_gear::fe::stage::{pair_curves, CurveStats, CycleCurve};
-use gearfe_gear::fe::mesh_cycle::CyclePoint;
 use gearfe_stiffness::{
     CrackedMesh, Direction, GearMesh, InputFile, MeshCurve, MeshLoadCase, Provenance,
     StiffnessFile, ToothPair,
@@ -155,7 +155,10 @@ pub fn gear_stages(
     out: &Path,
     command: &str,
 ) -> Result<StiffnessFile, String> {
-    let dir = gears_file.parent().map(Path::to_path_buf).unwrap_or_default();
+    let dir = gears_file
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
     let refine = level_refine(level)?;
     let mut file = StiffnessFile::default();
     let mut inputs = vec![input_file(gears_file)?];
@@ -189,8 +192,12 @@ pub fn gear_stages(
         file.gear_meshes.insert(name.clone(), mesh);
         results.push(s);
     }
-    file.provenance
-        .push(Provenance::new("gearfe", env!("CARGO_PKG_VERSION"), command, inputs));
+    file.provenance.push(Provenance::new(
+        "gearfe",
+        env!("CARGO_PKG_VERSION"),
+        command,
+        inputs,
+    ));
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     gearfe_stiffness::write(&out.join("stiffness.json"), &file).map_err(|e| e.to_string())?;
     for st in &results {

@@ -143,7 +143,11 @@ pub fn cracked(s: &StageStiffness, cracked: &[CrackedMeshStiffness], path: &Path
         format!(
             "crack q = {:.1} mm (mean {:+.2} %)",
             c.tooth.crack_depth_m * 1e3,
-            100.0 * (c.mean() / s.stats(gearfe_gear::fe::stage::CycleCurve::IndependentPairs).mean_n_per_m - 1.0)
+            100.0
+                * (c.mean()
+                    / s.stats(gearfe_gear::fe::stage::CycleCurve::IndependentPairs)
+                        .mean_n_per_m
+                    - 1.0)
         )
     };
     let curve = |cycle: &[gearfe_gear::fe::mesh_cycle::CyclePoint]| -> Vec<(f64, f64)> {

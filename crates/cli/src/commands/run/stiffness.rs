@@ -12,14 +12,14 @@
 use super::cache::{cache_key, invalidate, store_key, stored_key, CacheKey};
 use super::rig::Rig;
 use crate::commands::progress::spinner;
+use crate::commands::stiffness::{
+    components_part, gear_stages, level_refine, write_component_files,
+};
 use gearfe_components::bearing::fe::mesh_paths;
 use gearfe_components::bearing::phases;
 use gearfe_components::pipeline::Components;
 use gearfe_gear::fe::cracked::crack_meshes_for_level;
 use gearfe_gear::fe::stage::model_mesh;
-use crate::commands::stiffness::{
-    components_part, gear_stages, level_refine, write_component_files,
-};
 use gearfe_lpm::stiffness_file::StiffnessFile;
 use gearfe_stiffness::{OnConflict, Provenance};
 use std::path::{Path, PathBuf};

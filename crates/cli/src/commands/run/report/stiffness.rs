@@ -134,7 +134,7 @@ pub(super) fn stiffness_section(r: &Report, s: &mut String) {
                 e4(normal(r, m, f.min_n_per_m?)),
                 e4(normal(r, m, f.max_n_per_m?))
             )))
-                .unwrap_or_else(|| "—".into()),
+            .unwrap_or_else(|| "—".into()),
             opt(fe_t),
             e4(m.k_n_per_m),
             if m.fitted_from_mode.is_some() {
