@@ -356,8 +356,10 @@ fn merge_keeps_other_parts_and_refuses_overlap() {
     // update_file on disk: a v1 file keeps its entries and comes back as v2.
     let path = tmp("update");
     std::fs::copy(fixture("stiffness_example.json"), &path).unwrap();
-    let mut part = StiffnessFile::default();
-    part.bearings = sample().bearings;
+    let part = StiffnessFile {
+        bearings: sample().bearings,
+        ..Default::default()
+    };
     update_file(&path, part).unwrap();
     let s = load(&path).unwrap();
     assert_eq!(s.gear_meshes.len(), 2);
