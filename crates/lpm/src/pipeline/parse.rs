@@ -267,6 +267,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Pipeline, LpmError> {
             gear,
             mate,
             k_n_per_m: cx.positive(&m.k_n_per_m, "gear_meshes.k_n_per_m")?,
+            k_direction: gearfe_stiffness::Direction::NormalToFlank,
             pressure_angle_deg: cx.in_range(
                 &m.pressure_angle_deg,
                 "gear_meshes.pressure_angle_deg",
