@@ -227,16 +227,16 @@ fn fe_stiffness_feeds_the_lpm() {
     assert_eq!(s["shafts"].as_object().unwrap().len(), 2);
     assert_eq!(s["bearings"].as_object().unwrap().len(), 4);
     for (b, fe) in [("NJ306", true), ("NJ308", false), ("33208", false)] {
-        let model = s["bearings"][b]["fe"]["bearing_model"].as_str().unwrap();
+        let model = s["bearings"][b]["load_cases"][0]["fe"]["bearing_model"].as_str().unwrap();
         assert_eq!(!model.starts_with("analytical"), fe, "{b}: {model}");
     }
     // Provenance of the component meshes, as for the gears.
     for sh in ["shaft1", "shaft2"] {
-        let m = &s["shafts"][sh]["fe"]["mesh"];
+        let m = &s["shafts"][sh]["load_cases"][0]["fe"]["mesh"];
         assert_eq!(m["sha256"].as_str().unwrap().len(), 64, "{sh}: {m}");
         assert!(m["elements"]["tet10"].as_u64().unwrap() > 1000, "{sh}: {m}");
     }
-    for p in s["bearings"]["NJ306"]["fe"]["provenance"]
+    for p in s["bearings"]["NJ306"]["load_cases"][0]["fe"]["provenance"]
         .as_array()
         .unwrap()
     {
