@@ -12,7 +12,7 @@
 //! It lives in the end-to-end crate because it joins two crates of the chain (components →
 //! stiffness.json → lpm): the components crate itself must not depend on the LPM.
 
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 use gearfe_components::run::run;
 use gearfe_e2e::root;
 
@@ -23,7 +23,8 @@ fn repo(rel: &str) -> std::path::PathBuf {
 #[test]
 #[ignore = "heavy and needs gmsh: every shaft and FE bearing of the rig, the tapered ones on meshes gmsh makes (~3 min on 2 cores; the same path runs in lpm_cli.rs with NJ306 by FE); cargo test --release -p gearfe-e2e --test components_to_lpm -- --ignored"]
 fn pipeline_writes_stiffness_json() {
-    let c = Components::load(&repo("pipelines/components.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let c =
+        ComponentsFile::load(&repo("pipelines/components.toml")).unwrap_or_else(|e| panic!("{e}"));
     let r = run(&c).unwrap();
     let dir = std::env::temp_dir().join(format!("gearfe-components-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -39,7 +40,7 @@ fn pipeline_writes_stiffness_json() {
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     let lpm =
         gearfe_lpm::stiffness_file::StiffnessFile::load(&path).unwrap_or_else(|e| panic!("{e}"));
-    let mut p = gearfe_lpm::pipeline::Pipeline::load(&repo("pipelines/paper_table6.toml"))
+    let mut p = gearfe_lpm::lpm_file::LpmFile::load(&repo("pipelines/paper_table6.toml"))
         .unwrap_or_else(|e| panic!("{e}"));
     let done = lpm
         .apply(&mut p, "stiffness.json")

@@ -12,7 +12,7 @@
 
 use gearfe_e2e::{gearfe, root, scratch};
 use gearfe_gear::analytic::iso6336::iso6336_method_b;
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use gearfe_gear::geometry::freshness::{mesh_state, MeshState};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -70,7 +70,7 @@ fn with_gmsh_the_meshes_are_made_and_the_stiffness_is_iso_6336s() {
         assert!(err.contains(&format!("made {msh} with gmsh")), "{err}");
     }
     // the meshes are the ones the gear file describes now
-    let p = GearPipeline::load(&file).unwrap();
+    let p = GearFile::load(&file).unwrap();
     for m in p
         .mesh
         .iter()

@@ -16,7 +16,7 @@ use gearfe_components::bearing::analytical_models_at;
 use gearfe_components::bearing::fe::fe_bearing;
 use gearfe_components::bearing::geo::section;
 use gearfe_components::bearing::palmgren::contact_approach_m;
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 
 /// Tangent along the unit vector e with the ring free across: 1 / (e·K⁻¹·e).
 fn along(k: [[f64; 2]; 2], e: [f64; 2]) -> f64 {
@@ -34,7 +34,7 @@ fn main() {
         eprintln!("usage: bearing_fe_resolution PIPELINE NAME SCRATCH_DIR FACTOR...");
         std::process::exit(2);
     }
-    let c0 = Components::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {
+    let c0 = ComponentsFile::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(1)
     });

@@ -6,7 +6,7 @@
 use gearfe_components::bearing::fe::{mesh_paths, meshing};
 use gearfe_components::bearing::geo::bearing_geo;
 use gearfe_components::bearing::phases;
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -14,7 +14,7 @@ fn main() {
         eprintln!("usage: write_bearing_geo PIPELINE NAME");
         std::process::exit(2);
     }
-    let c = Components::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {
+    let c = ComponentsFile::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(1)
     });

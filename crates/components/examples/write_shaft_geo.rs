@@ -1,7 +1,7 @@
 //! Writes the gmsh `.geo` of every shaft of a components pipeline into a folder:
 //! `cargo run -p gearfe-components --example write_shaft_geo -- PIPELINE.toml OUT_DIR`.
 
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 use gearfe_components::shaft::geo::shaft_geo;
 
 fn main() {
@@ -10,7 +10,7 @@ fn main() {
         eprintln!("usage: write_shaft_geo PIPELINE.toml OUT_DIR");
         std::process::exit(2);
     }
-    let c = match Components::load(std::path::Path::new(&args[1])) {
+    let c = match ComponentsFile::load(std::path::Path::new(&args[1])) {
         Ok(c) => c,
         Err(e) => {
             eprintln!("{e}");

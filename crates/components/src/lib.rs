@@ -11,9 +11,9 @@
 //! - [`run`]: one call running all of it for a pipeline (for the CLI).
 
 pub mod bearing;
+pub mod components_file;
 pub mod error;
 pub mod output;
-pub mod pipeline;
 pub mod run;
 pub mod shaft;
 pub mod support;

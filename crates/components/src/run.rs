@@ -6,9 +6,9 @@
 
 use crate::bearing::fe::{fe_bearing, FeBearing};
 use crate::bearing::{analytical_models, ModelCurves};
+use crate::components_file::{BearingSpec, ComponentsFile};
 use crate::error::ComponentsError;
 use crate::output::{shaft_entry, Entries};
-use crate::pipeline::{BearingSpec, Components};
 use crate::shaft::bending::ShaftBending;
 use crate::shaft::fe::shaft_fe;
 use crate::shaft::torsion::{read_mesh, ShaftTorsion};
@@ -147,7 +147,7 @@ impl ComponentsRun {
 
 /// Runs the shafts (torsion at all positions and bending at the gear seats) and the bearings of
 /// `c`, and combines each bearing with its shaft's bending into the LPM's support spring.
-pub fn run(c: &Components) -> Result<ComponentsRun, ComponentsError> {
+pub fn run(c: &ComponentsFile) -> Result<ComponentsRun, ComponentsError> {
     let mut shafts = Vec::new();
     let mut bending = Vec::new();
     let mut timings_s = Vec::new();

@@ -24,7 +24,7 @@ use gearfe_components::bearing::fe::{fe_bearing, FeBearing};
 use gearfe_components::bearing::geo::section;
 use gearfe_components::bearing::palmgren::contact_approach_m;
 use gearfe_components::bearing::{analytical_models_at, ModelCurves};
-use gearfe_components::pipeline::{BearingKind, BearingSpec, Components};
+use gearfe_components::components_file::{BearingKind, BearingSpec, ComponentsFile};
 
 /// The FE's contact law against the 2-D line-contact law of the same radii, walls and load per
 /// length (`hertz::roller_stack`: Johnson's cylinder between two Hertz pressures, each ring wall a
@@ -34,7 +34,7 @@ use gearfe_components::pipeline::{BearingKind, BearingSpec, Components};
 /// neighbours, loaded less, disturb its ring walls least (a roller next to a heavier one is not a
 /// single roller between two rings: NJ 306's second roller, at 4 N beside 27 N, is 5 % off).
 /// Returns the largest relative difference of the approach and of the roller's own compression.
-fn roller_law(c: &Components, b: &BearingSpec, fe: &FeBearing) -> [f64; 2] {
+fn roller_law(c: &ComponentsFile, b: &BearingSpec, fe: &FeBearing) -> [f64; 2] {
     let sec = section(b);
     let (e, nu) = (c.material.youngs_modulus_pa, c.material.poisson_ratio);
     let hc = b.fe.as_ref().unwrap().h_contact_m;
@@ -138,7 +138,7 @@ fn compare(
 
 /// The 2-D line-contact law's tangent stiffness over Palmgren's (two contacts) for one roller
 /// of `b` at the normal load `q` (N): central differences of the two approaches (±0.1 %).
-fn law_over_palmgren(c: &Components, b: &BearingSpec, q: f64) -> f64 {
+fn law_over_palmgren(c: &ComponentsFile, b: &BearingSpec, q: f64) -> f64 {
     let sec = section(b);
     let l = b.roller_effective_length_m;
     let law = |q: f64| {
@@ -160,7 +160,12 @@ fn along(k: [[f64; 2]; 2], e: [f64; 2]) -> f64 {
 /// reaction and at every load of the table, against what the contact laws alone predict: the
 /// 2-D line-contact law's tangent over Palmgren's at the FE's most loaded roller
 /// ([`law_over_palmgren`]). Bounded by [`RATIO_TOL`]; returns the largest difference.
-fn ratio_from_the_law(c: &Components, b: &BearingSpec, fe: &FeBearing, pal: &ModelCurves) -> f64 {
+fn ratio_from_the_law(
+    c: &ComponentsFile,
+    b: &BearingSpec,
+    fe: &FeBearing,
+    pal: &ModelCurves,
+) -> f64 {
     let f = b.operating_force_n;
     let m = f[0].hypot(f[1]);
     let e = [f[0] / m, f[1] / m];

@@ -34,7 +34,7 @@
 mod common;
 use gearfe_components::bearing::distribution::{preload_axial_approach, RollerSet, VecPoint};
 use gearfe_components::bearing::{iso16281, phases, roller_set as palmgren_set};
-use gearfe_components::pipeline::{BearingKind, BearingSpec};
+use gearfe_components::components_file::{BearingKind, BearingSpec};
 use std::f64::consts::PI;
 
 /// Independent force, tangent and roller loads of `s` at displacement `u`, phase `phase`.

@@ -1,6 +1,6 @@
 //! Bad pipeline input is an error that names the file and the field, never a panic.
 
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 
 const GOOD: &str = r#"
 [material]
@@ -40,12 +40,14 @@ load_range_n = [10.0, 100.0]
 "#;
 
 fn err(text: &str) -> String {
-    Components::parse(text, "f.toml").unwrap_err().to_string()
+    ComponentsFile::parse(text, "f.toml")
+        .unwrap_err()
+        .to_string()
 }
 
 #[test]
 fn good_file_parses() {
-    let c = Components::parse(GOOD, "f.toml").unwrap();
+    let c = ComponentsFile::parse(GOOD, "f.toml").unwrap();
     assert_eq!(c.shafts[0].segments.len(), 3);
     assert_eq!(c.bearings[0].roller_count, 12);
 }

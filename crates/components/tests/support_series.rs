@@ -18,7 +18,7 @@
 //!    shaft are equally stiff).
 
 mod common;
-use gearfe_components::pipeline::SegmentRole;
+use gearfe_components::components_file::SegmentRole;
 use gearfe_components::shaft::beam::{stepped_beam_bending_at, SeatSupport};
 use gearfe_components::support::series_per_bearing;
 

@@ -55,7 +55,10 @@ fn table4_is_stiffer_than_any_layout_with_these_seats() {
             .position(|x| x.name == s.load_seat)
             .unwrap();
         let seat = &s.segments[il + 1];
-        assert_eq!(seat.role, gearfe_components::pipeline::SegmentRole::Bearing);
+        assert_eq!(
+            seat.role,
+            gearfe_components::components_file::SegmentRole::Bearing
+        );
         let k_seat = g * polar_moment(seat.diameter_m) / seat.length_m;
         // 2. The two gear seats alone (thirds).
         let thirds: f64 = [&s.load_seat, &s.react_seat]

@@ -33,9 +33,9 @@ use gearfe_gear::fe::crack::{close_crack, crack_faces, opening};
 use gearfe_gear::fe::cracked::{
     crack_meshes, cracked_stage, cracked_tooth, with_added_compliance, CrackedMeshStiffness,
 };
-use gearfe_gear::fe::rig::{load_positions, tooth_of_mesh};
+use gearfe_gear::fe::mesh_tooth::{load_positions, tooth_of_mesh};
 use gearfe_gear::fe::stage::{stage_stiffness, CurveStats, CycleCurve, StageStiffness};
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -43,9 +43,9 @@ fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> &'static GearPipeline {
-    static P: OnceLock<GearPipeline> = OnceLock::new();
-    P.get_or_init(|| GearPipeline::load(&dir().join("rig_gears.toml")).unwrap())
+fn pipeline() -> &'static GearFile {
+    static P: OnceLock<GearFile> = OnceLock::new();
+    P.get_or_init(|| GearFile::load(&dir().join("rig_gears.toml")).unwrap())
 }
 
 /// The healthy stage (both whole gears) and every cracked depth with its mesh cycle, once.

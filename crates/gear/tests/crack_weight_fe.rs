@@ -23,9 +23,9 @@ use gearfe_gear::analytic::crack_lefm::CrackCompliance;
 use gearfe_gear::fe::crack::{close_crack, crack_faces};
 use gearfe_gear::fe::crack_stress::{closed_crack_line_stress, CrackLineStress};
 use gearfe_gear::fe::cracked::crack_meshes;
-use gearfe_gear::fe::rig::tooth_of_mesh;
+use gearfe_gear::fe::mesh_tooth::tooth_of_mesh;
 use gearfe_gear::fe::tooth::ToothStiffness;
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -33,9 +33,9 @@ fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> &'static GearPipeline {
-    static P: OnceLock<GearPipeline> = OnceLock::new();
-    P.get_or_init(|| GearPipeline::load(&dir().join("rig_gears.toml")).unwrap())
+fn pipeline() -> &'static GearFile {
+    static P: OnceLock<GearFile> = OnceLock::new();
+    P.get_or_init(|| GearFile::load(&dir().join("rig_gears.toml")).unwrap())
 }
 
 /// One cracked mesh: the FE cracked and closed teeth, the closed model's crack-line stress, and

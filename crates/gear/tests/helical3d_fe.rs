@@ -6,17 +6,17 @@
 
 use gearfe_fem::Analysis;
 use gearfe_gear::fe::helical3d::{helical_tooth_3d, HelicalTooth3d, LineLoad};
-use gearfe_gear::fe::rig::load_positions;
+use gearfe_gear::fe::mesh_tooth::load_positions;
 use gearfe_gear::fe::tooth::{tooth_stiffness, SectionSpec};
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> GearPipeline {
-    GearPipeline::load(&dir().join("rig_gears.toml")).unwrap()
+fn pipeline() -> GearFile {
+    GearFile::load(&dir().join("rig_gears.toml")).unwrap()
 }
 
 const MSH: &str = "z34_sector3_3d_coarse.msh";
@@ -89,7 +89,7 @@ impl Slice2d {
 }
 
 /// The 2-D transverse section of the same sector, transverse k per unit width (N/m per m).
-fn slice_model(p: &GearPipeline) -> Slice2d {
+fn slice_model(p: &GearFile) -> Slice2d {
     let fe = p.fe.clone().unwrap();
     let st = p.stage("stage1").unwrap();
     let spec = SectionSpec {
@@ -125,13 +125,13 @@ fn slice_model(p: &GearPipeline) -> Slice2d {
     }
 }
 
-fn three_d_on(p: &GearPipeline, msh: &str, load: LineLoad, half: bool) -> HelicalTooth3d {
+fn three_d_on(p: &GearFile, msh: &str, load: LineLoad, half: bool) -> HelicalTooth3d {
     let m = p.mesh.iter().find(|m| m.msh == msh).unwrap();
     let mesh = gearfe_msh::read(&dir().join(msh)).unwrap();
     helical_tooth_3d(p, m, &mesh, load, half).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn three_d(p: &GearPipeline, load: LineLoad) -> HelicalTooth3d {
+fn three_d(p: &GearFile, load: LineLoad) -> HelicalTooth3d {
     three_d_on(p, MSH, load, false)
 }
 

@@ -25,18 +25,18 @@
 
 use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::mesh_cycle::{face_slices, CyclePoint, Slice};
-use gearfe_gear::fe::rig::{tooth_of_mesh, tooth_of_mesh_with};
+use gearfe_gear::fe::mesh_tooth::{tooth_of_mesh, tooth_of_mesh_with};
 use gearfe_gear::fe::stage::{stage_stiffness, CurveStats, CycleCurve, StageStiffness};
 use gearfe_gear::fe::tooth::ToothStiffness;
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> GearPipeline {
-    GearPipeline::load(&dir().join("rig_gears.toml")).unwrap()
+fn pipeline() -> GearFile {
+    GearFile::load(&dir().join("rig_gears.toml")).unwrap()
 }
 
 fn stats(c: &[CyclePoint], shared: bool) -> (f64, f64, f64) {
@@ -311,7 +311,7 @@ fn stage1_teeth_default_against_fine() {
 #[test]
 fn three_d_slice_per_unit_width_lies_between_plane_stress_and_plane_strain() {
     use gearfe_fem::Analysis;
-    use gearfe_gear::fe::rig::load_positions;
+    use gearfe_gear::fe::mesh_tooth::load_positions;
     use gearfe_gear::fe::tooth::{tooth_stiffness, SectionSpec};
     let p = pipeline();
     let fe = p.fe.clone().unwrap();

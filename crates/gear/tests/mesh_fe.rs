@@ -19,13 +19,13 @@
 
 use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::stage::{stage_stiffness, CurveStats, CycleCurve};
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 
 #[test]
 fn spur_stage_mesh_stiffness_against_iso_6336() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears");
-    let p = GearPipeline::load(&dir.join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir.join("rig_gears.toml")).unwrap();
     let s = stage_stiffness(&p, &dir, "stage2").unwrap();
     let st = p.stage("stage2").unwrap();
     let iso = iso6336_method_b(&p.iso_input(st).unwrap()).unwrap();

@@ -6,7 +6,7 @@
 //! (no silently wrong stiffness from an old mesh). gmsh is not needed: the "no gmsh" case uses
 //! a program that does not exist.
 
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use gearfe_gear::geometry::freshness::{ensure_mesh, mesh_state, Ensured, MeshState};
 use std::path::PathBuf;
 
@@ -24,7 +24,7 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn committed_whole_gear_meshes_are_fresh() {
     let dir = gears_dir();
-    let p = GearPipeline::load(&dir.join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir.join("rig_gears.toml")).unwrap();
     for m in p.mesh.iter().filter(|m| dir.join(&m.msh).is_file()) {
         assert_eq!(
             mesh_state(&p, &dir, m).unwrap(),
@@ -47,7 +47,7 @@ fn changed_geometry_makes_the_mesh_stale_and_is_refused_without_gmsh() {
     for f in ["z18_whole_2d.geo", "z18_whole_2d_coarse.msh"] {
         std::fs::copy(src.join(f), d.join(f)).unwrap();
     }
-    let p = GearPipeline::from_toml(&text, "rig_gears.toml").unwrap();
+    let p = GearFile::from_toml(&text, "rig_gears.toml").unwrap();
     let m = p
         .mesh
         .iter()
@@ -62,7 +62,7 @@ fn changed_geometry_makes_the_mesh_stale_and_is_refused_without_gmsh() {
         1,
     );
     assert_ne!(changed, text, "the test's edit must apply");
-    let q = GearPipeline::from_toml(&changed, "rig_gears.toml").unwrap();
+    let q = GearFile::from_toml(&changed, "rig_gears.toml").unwrap();
     let m = q
         .mesh
         .iter()

@@ -16,15 +16,15 @@ use gearfe_gear::analytic::pem::tooth_compliances;
 use gearfe_gear::analytic::profile_pem::{tabulated_compliances, TabulatedTooth};
 use gearfe_gear::analytic::tooth::{Modulus, SpurToothInput};
 use gearfe_gear::fe::crack::{close_crack, crack_faces};
-use gearfe_gear::fe::rig::{load_positions, tooth_of_mesh};
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::fe::mesh_tooth::{load_positions, tooth_of_mesh};
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn input(p: &GearPipeline) -> SpurToothInput {
+fn input(p: &GearFile) -> SpurToothInput {
     SpurToothInput::of_pipeline(p, "stage2", 0, Modulus::PlaneStrain).unwrap()
 }
 
@@ -41,7 +41,7 @@ fn input(p: &GearPipeline) -> SpurToothInput {
 /// to the FE than the classical PEM everywhere, and the remaining gap uniform (max/min < 1.03).
 #[test]
 fn the_pem_on_the_generated_profile_closes_the_gap_to_the_fe_tooth() {
-    let p = GearPipeline::load(&dir().join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir().join("rig_gears.toml")).unwrap();
     let m = p.mesh.iter().find(|m| m.msh == "z17_whole_2d.msh").unwrap();
     let mesh = gearfe_msh::read(&dir().join(&m.msh)).unwrap();
     let fe = tooth_of_mesh(&p, m, &mesh).unwrap();
@@ -91,7 +91,7 @@ fn the_pem_on_the_generated_profile_closes_the_gap_to_the_fe_tooth() {
 /// monotonic in depth, and the FE loses more at the lowest position at every depth ≥ 1 mm.
 #[test]
 fn the_profile_pem_of_the_cracked_tooth() {
-    let p = GearPipeline::load(&dir().join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir().join("rig_gears.toml")).unwrap();
     let t = input(&p);
     let mut last = [1.0; 17];
     for q in [0.001, 0.002, 0.004] {
@@ -158,7 +158,7 @@ fn the_profile_pem_of_the_cracked_tooth() {
 fn the_gap_to_the_fe_tooth_split_at_the_root_section() {
     use gearfe_fem::post;
     use gearfe_gear::fe::tooth::solve_positions;
-    let p = GearPipeline::load(&dir().join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir().join("rig_gears.toml")).unwrap();
     let m = p.mesh.iter().find(|m| m.msh == "z17_whole_2d.msh").unwrap();
     let mesh = gearfe_msh::read(&dir().join(&m.msh)).unwrap();
     let fe = p.fe.as_ref().unwrap();
@@ -256,7 +256,7 @@ fn the_gap_to_the_fe_tooth_split_at_the_root_section() {
 /// whole path; the next-to-last test says where the gap lives.
 #[test]
 fn design_card_tooth_deflection_at_the_outer_point_of_single_contact() {
-    let p = GearPipeline::load(&dir().join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&dir().join("rig_gears.toml")).unwrap();
     let m = p.mesh.iter().find(|m| m.msh == "z17_whole_2d.msh").unwrap();
     let mesh = gearfe_msh::read(&dir().join(&m.msh)).unwrap();
     let fe = tooth_of_mesh(&p, m, &mesh).unwrap();

@@ -12,17 +12,17 @@
 
 use gearfe_gear::analytic::pem::tooth_compliances;
 use gearfe_gear::analytic::tooth::{Modulus, SpurToothInput};
-use gearfe_gear::fe::rig::{tooth_of_mesh, tooth_of_mesh_with};
+use gearfe_gear::fe::mesh_tooth::{tooth_of_mesh, tooth_of_mesh_with};
 use gearfe_gear::fe::tooth::ToothStiffness;
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> GearPipeline {
-    GearPipeline::load(&dir().join("rig_gears.toml")).unwrap()
+fn pipeline() -> GearFile {
+    GearFile::load(&dir().join("rig_gears.toml")).unwrap()
 }
 
 fn run(msh: &str) -> ToothStiffness {

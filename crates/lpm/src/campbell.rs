@@ -7,8 +7,8 @@
 //! speeds follow the kinematics: equal across a shaft, `n_mate = n_gear · z_gear / z_mate` across a
 //! mesh (pitch diameters if the tooth count is missing).
 
+use crate::lpm_file::{CampbellSpec, LpmFile};
 use crate::modal::Modes;
-use crate::pipeline::{CampbellSpec, Pipeline};
 use serde::Serialize;
 
 /// One excitation line `f = hz_per_rpm · n_ref`.
@@ -38,7 +38,7 @@ pub struct Campbell {
 }
 
 /// Speed of every gear per unit speed of the reference gear (`None` if not kinematically linked).
-pub fn speed_ratios(p: &Pipeline, reference: &str) -> Vec<Option<f64>> {
+pub fn speed_ratios(p: &LpmFile, reference: &str) -> Vec<Option<f64>> {
     let mut s: Vec<Option<f64>> = p
         .gears
         .iter()
@@ -75,7 +75,7 @@ pub fn speed_ratios(p: &Pipeline, reference: &str) -> Vec<Option<f64>> {
 }
 
 /// Build the diagram for `spec` from the modal solution.
-pub fn campbell(p: &Pipeline, modes: &Modes, spec: &CampbellSpec) -> Campbell {
+pub fn campbell(p: &LpmFile, modes: &Modes, spec: &CampbellSpec) -> Campbell {
     let ratios = speed_ratios(p, &spec.reference_gear);
     let mut excitations = Vec::new();
     for (g, r) in p.gears.iter().zip(&ratios) {

@@ -3,15 +3,15 @@
 //! condition indicators. See `README.md` for the file formats and the paper preset.
 
 pub mod error;
+pub mod lpm_file;
 pub mod mac;
 pub mod modal;
 pub mod model;
-pub mod pipeline;
 
 pub use error::LpmError;
+pub use lpm_file::LpmFile;
 pub use modal::{solve, solve_model, Modes};
 pub use model::Model;
-pub use pipeline::Pipeline;
 pub mod calibrate;
 pub mod campbell;
 pub mod energy;

@@ -8,7 +8,7 @@
 //! `cosⁿβ` (`helix_cos_power`), one `transverse_line_of_action` is used as it is.
 
 use crate::error::LpmError;
-use crate::pipeline::Pipeline;
+use crate::lpm_file::LpmFile;
 pub use gearfe_stiffness::{CrackedMesh, Direction, MeshCurve, ToothPair, SCHEMA_VERSION};
 use std::collections::BTreeMap;
 
@@ -137,7 +137,7 @@ impl StiffnessFile {
     }
 
     /// Override the pipeline's stiffnesses by name. Returns the list of overridden names.
-    pub fn apply(&self, p: &mut Pipeline, file: &str) -> Result<Vec<String>, LpmError> {
+    pub fn apply(&self, p: &mut LpmFile, file: &str) -> Result<Vec<String>, LpmError> {
         let mut done = Vec::new();
         for (n, m) in &self.gear_meshes {
             let spec = p.meshes.iter_mut().find(|x| &x.name == n).ok_or_else(|| {

@@ -2,14 +2,14 @@
 
 use gearfe_lpm::calibrate::{calibrate, Pairing};
 use gearfe_lpm::campbell::{campbell, speed_ratios};
-use gearfe_lpm::{solve_model, Pipeline};
+use gearfe_lpm::{solve_model, LpmFile};
 
-fn paper() -> Pipeline {
+fn paper() -> LpmFile {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../pipelines/paper_table6.toml"
     );
-    Pipeline::load(std::path::Path::new(path)).unwrap()
+    LpmFile::load(std::path::Path::new(path)).unwrap()
 }
 
 /// Synthetic data from known parameter changes must be recovered: an independent check of the

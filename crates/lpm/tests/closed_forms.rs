@@ -2,12 +2,12 @@
 
 use gearfe_lpm::energy::{energy_shares, mode_name};
 use gearfe_lpm::sensitivity::frequency_sensitivities;
-use gearfe_lpm::{solve, solve_model, Pipeline};
+use gearfe_lpm::{solve, solve_model, LpmFile};
 use std::f64::consts::PI;
 
-fn pipeline(name: &str) -> Pipeline {
+fn pipeline(name: &str) -> LpmFile {
     let path = format!("{}/../../pipelines/{name}", env!("CARGO_MANIFEST_DIR"));
-    Pipeline::load(std::path::Path::new(&path)).unwrap()
+    LpmFile::load(std::path::Path::new(&path)).unwrap()
 }
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -37,7 +37,7 @@ ky_n_per_m = 5.0e8
 /// separates the two, so 1e-12 relative.
 #[test]
 fn single_gear_on_bearings() {
-    let p = Pipeline::parse(ONE_GEAR, "inline").unwrap();
+    let p = LpmFile::parse(ONE_GEAR, "inline").unwrap();
     let model = p.build().unwrap();
     let modes = solve_model(&model, 1e-9).unwrap();
     let f = &modes.frequencies_hz;

@@ -1,7 +1,7 @@
 //! Input handling: the stiffness file contract and bad pipeline files (errors, never panics).
 
 use gearfe_lpm::stiffness_file::StiffnessFile;
-use gearfe_lpm::{solve_model, LpmError, Pipeline};
+use gearfe_lpm::{solve_model, LpmError, LpmFile};
 
 fn paper_text() -> String {
     std::fs::read_to_string(concat!(
@@ -12,7 +12,7 @@ fn paper_text() -> String {
 }
 
 fn err_of(text: &str) -> LpmError {
-    Pipeline::parse(text, "bad.toml").expect_err("must be rejected")
+    LpmFile::parse(text, "bad.toml").expect_err("must be rejected")
 }
 
 fn line_of_str(text: &str, needle: &str) -> usize {
@@ -41,7 +41,7 @@ fn example_stiffness_file_loads_and_keeps_table6() {
         "/tests/data/stiffness_example.json"
     );
     let s = StiffnessFile::load(std::path::Path::new(path)).unwrap();
-    let mut p = Pipeline::parse(&paper_text(), "paper").unwrap();
+    let mut p = LpmFile::parse(&paper_text(), "paper").unwrap();
     let before = solve_model(&p.build().unwrap(), 1e-9)
         .unwrap()
         .frequencies_hz;
@@ -58,7 +58,7 @@ fn example_stiffness_file_loads_and_keeps_table6() {
 
 #[test]
 fn stiffness_override_and_contact_compliance_in_series() {
-    let mut p = Pipeline::parse(&paper_text(), "paper").unwrap();
+    let mut p = LpmFile::parse(&paper_text(), "paper").unwrap();
     let s = StiffnessFile::parse(r#"{"schema_version":1,"gear_meshes":{"stage2":{"mean_n_per_m":2.0e7,"contact_compliance_m_per_n":5.0e-8}}}"#, "s.json").unwrap();
     s.apply(&mut p, "s.json").unwrap();
     // 1/(1/2e7 + 5e-8) = 1e7
@@ -67,7 +67,7 @@ fn stiffness_override_and_contact_compliance_in_series() {
 
 #[test]
 fn stiffness_file_errors() {
-    let mut p = Pipeline::parse(&paper_text(), "paper").unwrap();
+    let mut p = LpmFile::parse(&paper_text(), "paper").unwrap();
     let cases = [
         (
             r#"{"schema_version":3}"#,
@@ -189,11 +189,11 @@ fn missing_and_unknown_fields_name_the_field_and_line() {
 fn degenerate_models_do_not_panic() {
     // A gear with no springs at all: three rigid modes at 0 Hz.
     let t = "[model]\nname='x'\nhelix_cos_power=2\nlever_radius='pitch'\ninertia='solid_disc'\n[[gears]]\nname='a'\nmass_kg=1.0\npitch_diameter_m=0.1\n";
-    let p = Pipeline::parse(t, "free.toml").unwrap();
+    let p = LpmFile::parse(t, "free.toml").unwrap();
     let m = solve_model(&p.build().unwrap(), 1e-9).unwrap();
     assert_eq!(m.frequencies_hz, vec![0.0, 0.0, 0.0]);
     // Huge but finite stiffness ratios still solve.
     let t = paper_text().replace("k_n_per_m = 3283349.660", "k_n_per_m = 1e300");
-    let p = Pipeline::parse(&t, "huge.toml").unwrap();
+    let p = LpmFile::parse(&t, "huge.toml").unwrap();
     let _ = solve_model(&p.build().unwrap(), 1e-9);
 }

@@ -4,7 +4,7 @@
 //! ≤ 0.01 % rounding, so the model must actually agree, not just round alike). The mode that
 //! `shaft1` was fitted to (`fitted_from_mode = 12`) is reported but not counted.
 
-use gearfe_lpm::{solve_model, Pipeline};
+use gearfe_lpm::{solve_model, LpmFile};
 
 #[test]
 fn paper_preset_reproduces_table6_simulated() {
@@ -12,7 +12,7 @@ fn paper_preset_reproduces_table6_simulated() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../pipelines/paper_table6.toml"
     );
-    let p = Pipeline::load(std::path::Path::new(path)).unwrap();
+    let p = LpmFile::load(std::path::Path::new(path)).unwrap();
     let modes = solve_model(&p.build().unwrap(), p.options.zero_tol_rel).unwrap();
     let f = &modes.frequencies_hz;
     let target = &p.references["simulated"].frequencies_hz;

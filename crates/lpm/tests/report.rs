@@ -1,6 +1,6 @@
 //! `modes.json` / `modes.csv` / SVG output of the paper preset (what `gearfe modal` writes).
 
-use gearfe_lpm::{campbell, plot, report, solve_model, Pipeline};
+use gearfe_lpm::{campbell, plot, report, solve_model, LpmFile};
 
 #[test]
 fn report_has_the_contract_keys_and_units() {
@@ -8,7 +8,7 @@ fn report_has_the_contract_keys_and_units() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../pipelines/paper_table6.toml"
     );
-    let p = Pipeline::load(std::path::Path::new(path)).unwrap();
+    let p = LpmFile::load(std::path::Path::new(path)).unwrap();
     let model = p.build().unwrap();
     let modes = solve_model(&model, p.options.zero_tol_rel).unwrap();
     let c = campbell::campbell(&p, &modes, p.campbell.as_ref().unwrap());

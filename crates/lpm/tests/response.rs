@@ -4,7 +4,7 @@
 
 mod common;
 
-use gearfe_lpm::pipeline::response_settings::{Contact, Damping, Discard};
+use gearfe_lpm::lpm_file::response_settings::{Contact, Damping, Discard};
 use gearfe_lpm::response::integrate::{DenseStep, Newmark, State};
 use gearfe_lpm::response::system::{dot, DynSystem, MeshScratch};
 use gearfe_lpm::response::{run_sweep, DynamicModel, SweepRequest};
@@ -310,7 +310,7 @@ fn reduced_step_matches_dense_peer_through_contact_changes() {
     let s = p.response.as_mut().unwrap();
     s.meshes.insert(
         "stage2".into(),
-        gearfe_lpm::pipeline::response_settings::MeshInput {
+        gearfe_lpm::lpm_file::response_settings::MeshInput {
             tip_relief_entry_m: 2e-6,
             tip_relief_exit_m: 2e-6,
             tip_relief_length_deg: 3.0,
@@ -374,7 +374,7 @@ fn contact_loss_is_reported() {
     let s = p.response.as_mut().unwrap();
     s.meshes.insert(
         "stage2".into(),
-        gearfe_lpm::pipeline::response_settings::MeshInput {
+        gearfe_lpm::lpm_file::response_settings::MeshInput {
             tip_relief_entry_m: 20e-6,
             tip_relief_exit_m: 20e-6,
             tip_relief_length_deg: 21.0,
@@ -589,7 +589,7 @@ fn response_table_errors() {
     for (from, to, want) in cases {
         assert!(base.contains(from), "{from}");
         let text = base.replacen(from, to, 1);
-        let err = gearfe_lpm::Pipeline::parse(&text, "paper.toml")
+        let err = gearfe_lpm::LpmFile::parse(&text, "paper.toml")
             .unwrap_err()
             .to_string();
         assert!(
@@ -599,7 +599,7 @@ fn response_table_errors() {
     }
     // No [response] table: the response says what to add.
     let cut = base.split("[response]").next().unwrap();
-    let p = gearfe_lpm::Pipeline::parse(cut, "cut.toml").unwrap();
+    let p = gearfe_lpm::LpmFile::parse(cut, "cut.toml").unwrap();
     let err = DynamicModel::new(&p, None, None).unwrap_err().to_string();
     assert!(err.contains("[response]"), "{err}");
 }

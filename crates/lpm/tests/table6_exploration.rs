@@ -3,18 +3,18 @@
 //! fitted to is excluded). Run with `--nocapture` to see the table; `docs/results/table6.md`
 //! keeps the result.
 
-use gearfe_lpm::pipeline::{InertiaRule, LeverRadius, Pipeline};
+use gearfe_lpm::lpm_file::{InertiaRule, LeverRadius, LpmFile};
 use gearfe_lpm::solve_model;
 
-fn load() -> Pipeline {
+fn load() -> LpmFile {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../pipelines/paper_table6.toml"
     );
-    Pipeline::load(std::path::Path::new(path)).expect("paper preset parses")
+    LpmFile::load(std::path::Path::new(path)).expect("paper preset parses")
 }
 
-fn freqs(p: &Pipeline) -> Vec<f64> {
+fn freqs(p: &LpmFile) -> Vec<f64> {
     let m = p.build().unwrap();
     solve_model(&m, p.options.zero_tol_rel)
         .unwrap()
@@ -40,7 +40,7 @@ fn score(f: &[f64], target: &[f64], skip: Option<usize>) -> (f64, Vec<f64>) {
 }
 
 /// Solve shaft1's stiffness so that mode 12 matches (bisection in log k; f12 is monotone in it).
-fn fit_shaft1(p: &mut Pipeline, target: f64) -> f64 {
+fn fit_shaft1(p: &mut LpmFile, target: f64) -> f64 {
     let (mut lo, mut hi) = (1e4_f64.ln(), 1e9_f64.ln());
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);

@@ -28,11 +28,11 @@
 use super::bench::{largest_difference, peak_mib, run_ccx, Args};
 use gearfe_fem::calculix::{read_dat, write_deck};
 use gearfe_fem::{assemble, factorize, solve, Analysis, FemError};
-use gearfe_gear::fe::rig::load_positions;
+use gearfe_gear::fe::mesh_tooth::load_positions;
 use gearfe_gear::fe::tooth::{
     solve_positions, tooth_stiffness, LoadPosition, SectionSpec, ToothStiffness,
 };
-use gearfe_gear::geometry::config::{GearPipeline, MeshConfig};
+use gearfe_gear::geometry::config::{GearFile, MeshConfig};
 use gearfe_msh::gmsh::{Encoding, Gmsh, Mode};
 use gearfe_msh::Mesh;
 use std::path::{Path, PathBuf};
@@ -41,7 +41,7 @@ use std::time::Instant;
 /// The 3-D model: the pipeline, the mesh entry (the pipeline's 3-D mesh with `positions`
 /// strips, its files in `dir`) and the mesh read.
 struct Tooth3d {
-    p: GearPipeline,
+    p: GearFile,
     m: MeshConfig,
     mesh: Mesh,
     file: PathBuf,
@@ -52,7 +52,7 @@ struct Tooth3d {
 /// The pipeline's 3-D mesh with `--positions` strips at level `refine`, made with gmsh in `dir`
 /// unless one made from the same `.geo` is there.
 fn model(args: &Args, refine: f64, dir: &std::path::Path) -> Result<Tooth3d, String> {
-    let p = GearPipeline::load(&args.gears).map_err(|e| e.to_string())?;
+    let p = GearFile::load(&args.gears).map_err(|e| e.to_string())?;
     let n = args.positions;
     if n < 2 {
         return Err(format!("--positions {n}: at least 2"));
@@ -107,7 +107,7 @@ const STRAIGHT_TET10: &str =
 
 /// Meshes `m` with gmsh into `dir` unless a mesh made from the same `.geo` text is there;
 /// returns the `.msh` path.
-fn make_mesh(p: &GearPipeline, m: &MeshConfig, dir: &Path) -> Result<PathBuf, String> {
+fn make_mesh(p: &GearFile, m: &MeshConfig, dir: &Path) -> Result<PathBuf, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let text = p.geo(m).map_err(|e| format!("{}: {e}", m.geo))? + STRAIGHT_TET10;
     let geo = dir.join(format!("{}.geo", m.geo));

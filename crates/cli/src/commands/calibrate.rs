@@ -4,12 +4,12 @@
 
 use gearfe_lpm::calibrate::{calibrate, Pairing};
 use gearfe_lpm::stiffness_file::StiffnessFile;
-use gearfe_lpm::Pipeline;
+use gearfe_lpm::LpmFile;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Pipeline TOML with a `[references.NAME]` frequency list.
+    /// LpmFile TOML with a `[references.NAME]` frequency list.
     pub pipeline: PathBuf,
     /// Name of the reference list to fit (e.g. `tested`).
     #[arg(long)]
@@ -32,7 +32,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let mut p = Pipeline::load(&args.pipeline).map_err(|e| e.to_string())?;
+    let mut p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
     if let Some(s) = &args.stiffness {
         let f = StiffnessFile::load(s).map_err(|e| e.to_string())?;
         f.apply(&mut p, &s.display().to_string())

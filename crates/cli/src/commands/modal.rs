@@ -4,12 +4,12 @@
 
 use gearfe_lpm::report::ModalReport;
 use gearfe_lpm::stiffness_file::StiffnessFile;
-use gearfe_lpm::{campbell, report, solve_model, Modes, Pipeline};
+use gearfe_lpm::{campbell, report, solve_model, LpmFile, Modes};
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Pipeline TOML describing gears, meshes, shafts and bearings.
+    /// LpmFile TOML describing gears, meshes, shafts and bearings.
     pub pipeline: PathBuf,
     /// stiffness.json (schema_version 1) whose values override the pipeline's by name.
     #[arg(long)]
@@ -25,7 +25,7 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
 
 /// Modes of pipeline `p` with its Campbell spec, written into `dir` (`modes.json`, `modes.csv`,
 /// SVG plots). Returns the report, the modes and the number of plots.
-pub fn solve_and_write(p: &Pipeline, dir: &Path) -> Result<(ModalReport, Modes, usize), String> {
+pub fn solve_and_write(p: &LpmFile, dir: &Path) -> Result<(ModalReport, Modes, usize), String> {
     let model = p.build().map_err(|e| e.to_string())?;
     let modes = solve_model(&model, p.options.zero_tol_rel).map_err(|e| e.to_string())?;
     let camp = p
@@ -42,7 +42,7 @@ pub fn solve_and_write(p: &Pipeline, dir: &Path) -> Result<(ModalReport, Modes, 
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let mut p = Pipeline::load(&args.pipeline).map_err(|e| e.to_string())?;
+    let mut p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
     if let Some(s) = &args.stiffness {
         let file = StiffnessFile::load(s).map_err(|e| e.to_string())?;
         let names = file

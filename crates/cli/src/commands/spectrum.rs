@@ -11,7 +11,7 @@ use gearfe_lpm::response::integrate::{DenseStep, Newmark, State};
 use gearfe_lpm::response::report::case_name;
 use gearfe_lpm::response::{run_sweep, DynamicModel, SweepRequest};
 use gearfe_lpm::stiffness_file::StiffnessFile;
-use gearfe_lpm::Pipeline;
+use gearfe_lpm::LpmFile;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -49,8 +49,8 @@ pub struct Args {
     pub bench_seconds: f64,
 }
 
-fn load(args: &Args) -> Result<(Pipeline, Option<(StiffnessFile, String)>), String> {
-    let p = Pipeline::load(&args.pipeline).map_err(|e| e.to_string())?;
+fn load(args: &Args) -> Result<(LpmFile, Option<(StiffnessFile, String)>), String> {
+    let p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
     let sf = match &args.stiffness {
         Some(path) => {
             let f = StiffnessFile::load(path).map_err(|e| e.to_string())?;
@@ -178,7 +178,7 @@ pub fn run(args: Args) -> Result<(), String> {
 }
 
 fn bench(
-    p: &Pipeline,
+    p: &LpmFile,
     sf: Option<(&StiffnessFile, &str)>,
     req: &SweepRequest,
     seconds: f64,

@@ -19,7 +19,7 @@ use gearfe_gear::fe::cracked::{cracked_stage, CrackedMeshStiffness};
 use gearfe_gear::fe::mesh_cycle::CyclePoint;
 use gearfe_gear::fe::stage::{pair_curves, CurveStats, CycleCurve};
 use gearfe_gear::fe::stage::{stage_stiffness_at, StageStiffness};
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use gearfe_stiffness::{
     CrackedMesh, Direction, GearMesh, InputFile, MeshCurve, MeshLoadCase, Provenance,
     StiffnessFile, ToothPair,
@@ -57,9 +57,9 @@ pub struct Args {
 
 /// The components file with the FE model kept only for the bearings `which` names.
 fn with_bearing_fe(
-    mut c: gearfe_components::pipeline::Components,
+    mut c: gearfe_components::components_file::ComponentsFile,
     which: &str,
-) -> Result<gearfe_components::pipeline::Components, String> {
+) -> Result<gearfe_components::components_file::ComponentsFile, String> {
     let names: Vec<&str> = match which {
         "none" => Vec::new(),
         "all" => c.bearings.iter().map(|b| b.name.as_str()).collect(),
@@ -109,7 +109,7 @@ pub fn level_refine(level: &str) -> Result<f64, String> {
 /// Runs the stages (and the shafts and bearings) and writes `stiffness.json`.
 pub fn run(args: Args) -> Result<(), String> {
     super::run::meshes::ensure_for_stiffness(&args.gears, &args.stage, &args.level)?;
-    let p = GearPipeline::load(&args.gears).map_err(|e| e.to_string())?;
+    let p = GearFile::load(&args.gears).map_err(|e| e.to_string())?;
     let stages: Vec<String> = if args.stage == "all" {
         p.stage.iter().map(|s| s.name.clone()).collect()
     } else {
@@ -125,7 +125,7 @@ pub fn run(args: Args) -> Result<(), String> {
     let out = args.out.join("stiffness.json");
     if args.components.as_os_str() != "none" {
         eprintln!("shafts and bearings from {} …", args.components.display());
-        let c = gearfe_components::pipeline::Components::load(&args.components)
+        let c = gearfe_components::components_file::ComponentsFile::load(&args.components)
             .map_err(|e| e.to_string())?;
         let c = with_bearing_fe(c, &args.bearing_fe)?;
         let r = gearfe_components::run::run(&c).map_err(|e| e.to_string())?;
@@ -149,7 +149,7 @@ pub fn run(args: Args) -> Result<(), String> {
 /// their tooth, mesh and cracked-mesh plots (named `<plot>_<stage>.svg` when several). The one
 /// computation of `gearfe stiffness` and of `gearfe run`'s stage parts.
 pub fn gear_stages(
-    p: &GearPipeline,
+    p: &GearFile,
     gears_file: &Path,
     stages: &[String],
     level: &str,
@@ -235,7 +235,7 @@ pub fn gear_stages(
 /// under each entry's `fe`, see [`add_component_provenance`]).
 pub fn components_part(
     r: &gearfe_components::run::ComponentsRun,
-    c: &gearfe_components::pipeline::Components,
+    c: &gearfe_components::components_file::ComponentsFile,
     components_file: &Path,
     command: &str,
 ) -> Result<StiffnessFile, String> {
@@ -306,7 +306,7 @@ fn mesh_curve(cycle: &[CyclePoint], teeth: [u32; 2]) -> MeshCurve {
 /// mesh of the stage's pinion at this level in rig_gears.toml, all depths in parallel, on the
 /// healthy curve's angles (`gearfe_gear::fe::cracked`).
 fn cracked_entries(
-    p: &GearPipeline,
+    p: &GearFile,
     dir: &std::path::Path,
     s: &StageStiffness,
     refine: f64,
@@ -411,7 +411,7 @@ fn with_provenance(mut entry: MeshLoadCase, s: &StageStiffness) -> Result<MeshLo
 /// entry of a bearing's `fe.provenance` that names a mesh; each mesh is also added to `inputs`.
 fn add_component_provenance(
     file: &mut StiffnessFile,
-    c: &gearfe_components::pipeline::Components,
+    c: &gearfe_components::components_file::ComponentsFile,
     inputs: &mut Vec<InputFile>,
 ) -> Result<(), String> {
     for sh in &c.shafts {

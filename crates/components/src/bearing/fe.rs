@@ -26,8 +26,8 @@ use super::distribution::VecPoint;
 use super::geo::{bearing_geo, section, BearingMeshing};
 use super::outline::Outline;
 use super::{load_sets, phase_curve, phases, ModelCurves};
+use crate::components_file::{BearingSpec, ComponentsFile};
 use crate::error::ComponentsError;
-use crate::pipeline::{BearingSpec, Components};
 use gearfe_fem::contact::{solve_contact_floating, ContactPair, ContactSettings, FloatingBody};
 use gearfe_fem::{assemble, factorize, Analysis, CouplingKind, LoadCase, Model};
 use gearfe_msh::Mesh;
@@ -100,7 +100,7 @@ pub fn meshing(b: &BearingSpec, phase_rad: f64) -> Option<BearingMeshing> {
 }
 
 /// The `.msh` (and `.geo`) paths of a phase.
-pub fn mesh_paths(c: &Components, b: &BearingSpec, phase: &str) -> Option<(PathBuf, PathBuf)> {
+pub fn mesh_paths(c: &ComponentsFile, b: &BearingSpec, phase: &str) -> Option<(PathBuf, PathBuf)> {
     let tag = if phase == "on_roller" {
         "on"
     } else {
@@ -165,7 +165,10 @@ fn half_width(b: &BearingSpec, e: f64, nu: f64, f: f64) -> (f64, f64) {
 }
 
 /// Runs the FE model of `b` (both phases) if the pipeline gives one.
-pub fn fe_bearing(c: &Components, b: &BearingSpec) -> Result<Option<FeBearing>, ComponentsError> {
+pub fn fe_bearing(
+    c: &ComponentsFile,
+    b: &BearingSpec,
+) -> Result<Option<FeBearing>, ComponentsError> {
     let Some(fe) = &b.fe else { return Ok(None) };
     let what = format!("bearing '{}' FE", b.name);
     let sec = section(b);
@@ -283,7 +286,7 @@ fn node_at(mesh: &Mesh, g: &str, x: [f64; 2], tol: f64) -> Option<usize> {
 /// outline at the operating force (the first set).
 fn solve_phase(
     b: &BearingSpec,
-    c: &Components,
+    c: &ComponentsFile,
     mesh: &Mesh,
     sets: &[[f64; 2]],
     search: f64,

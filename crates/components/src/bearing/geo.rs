@@ -33,7 +33,7 @@
 //! Groups: surfaces `inner`, `outer`, `roller_J`; curves `bore`, `housing`, `inner_race`,
 //! `outer_race`, `roller_J_edge`; points `roller_J_centre`, `roller_J_rot`.
 
-use crate::pipeline::BearingSpec;
+use crate::components_file::BearingSpec;
 use std::f64::consts::PI;
 use std::fmt::Write;
 
@@ -252,7 +252,7 @@ mod tests {
     #[test]
     fn the_algorithm_is_named_only_when_given() {
         let text = include_str!("../../../../pipelines/components.toml");
-        let c = crate::pipeline::Components::parse(text, "components.toml").unwrap();
+        let c = crate::components_file::ComponentsFile::parse(text, "components.toml").unwrap();
         let b = &c.bearings[0];
         let mut m = BearingMeshing {
             phase_rad: 0.0,

@@ -23,7 +23,7 @@
 //! of this model is the laminae with the profile.
 
 use super::distribution::RollerSet;
-use crate::pipeline::{BearingKind, BearingSpec};
+use crate::components_file::{BearingKind, BearingSpec};
 
 /// ISO/TS 16281's roller stiffness for steel, N/mm^(10/9) per mm^(8/9) of L_we.
 pub const C_L_MM: f64 = 35948.0;

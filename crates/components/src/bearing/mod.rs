@@ -21,8 +21,8 @@ pub mod iso16281;
 pub mod outline;
 pub mod palmgren;
 
+use crate::components_file::BearingSpec;
 use crate::error::ComponentsError;
-use crate::pipeline::BearingSpec;
 use distribution::{preload_axial_approach, RollerSet, VecPoint};
 use serde::Serialize;
 use std::f64::consts::PI;

@@ -12,8 +12,8 @@
 //! `Φ = 12 E I / (κ G A L²)`, shear coefficient of a solid circle κ = 6 (1 + ν)/(7 + 6 ν)
 //! (Cowper, J. Appl. Mech. 33 (1966) 335). Setting Φ = 0 gives Euler–Bernoulli.
 
+use crate::components_file::{MaterialSpec, SegmentRole, ShaftSpec};
 use crate::error::ComponentsError;
-use crate::pipeline::{MaterialSpec, SegmentRole, ShaftSpec};
 use std::f64::consts::PI;
 
 /// Polar second moment of a solid circle, π d⁴ / 32 (m⁴).

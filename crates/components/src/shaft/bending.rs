@@ -10,8 +10,8 @@
 //! gear's lumped mass stands for). The cases share the torsion model's factorization
 //! ([`super::fe::shaft_fe`]).
 
+use crate::components_file::{MaterialSpec, ShaftSpec};
 use crate::error::ComponentsError;
-use crate::pipeline::{MaterialSpec, ShaftSpec};
 use gearfe_msh::Mesh;
 use serde::Serialize;
 

@@ -5,8 +5,8 @@
 
 use super::bending::{SeatBending, ShaftBending};
 use super::torsion::{supported_model, ShaftTorsion};
+use crate::components_file::{MaterialSpec, SegmentRole, ShaftSpec};
 use crate::error::ComponentsError;
-use crate::pipeline::{MaterialSpec, SegmentRole, ShaftSpec};
 use gearfe_fem::{assemble, factorize, solve, CouplingKind, LoadCase, LoadKind};
 use gearfe_msh::Mesh;
 

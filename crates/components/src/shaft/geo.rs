@@ -8,7 +8,7 @@
 //!
 //! Mesh with `gmsh -3 -order 2 -format msh41 -bin FILE.geo -o FILE.msh` (tet10 + tri6).
 
-use crate::pipeline::ShaftSpec;
+use crate::components_file::ShaftSpec;
 use std::fmt::Write;
 
 /// The `.geo` text of `shaft`, with the element size `mesh_size_m`.

@@ -30,8 +30,8 @@
 //! the spread is only the mesh's lack of exact axial symmetry (the radial mesh force bends the
 //! shaft but bending does not couple into torsion of a body of revolution).
 
+use crate::components_file::{MaterialSpec, SegmentRole, ShaftSpec};
 use crate::error::ComponentsError;
-use crate::pipeline::{MaterialSpec, SegmentRole, ShaftSpec};
 use gearfe_fem::{Analysis, CouplingKind, Model};
 use gearfe_msh::Mesh;
 use serde::Serialize;

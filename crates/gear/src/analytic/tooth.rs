@@ -80,7 +80,7 @@ impl SpurToothInput {
     /// have it: module, teeth, pressure angle, the derived profile shift and tip radius, the
     /// rack, face width, bore and the `[fe]` material, with the `modulus` asked for.
     pub fn of_pipeline(
-        p: &crate::geometry::config::GearPipeline,
+        p: &crate::geometry::config::GearFile,
         stage: &str,
         gear: usize,
         modulus: Modulus,
@@ -307,7 +307,7 @@ mod tests {
     fn of_pipeline_reads_the_rig_and_refuses_what_it_cannot_give() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../meshes/gears/rig_gears.toml");
-        let p = crate::geometry::config::GearPipeline::load(&path).unwrap();
+        let p = crate::geometry::config::GearFile::load(&path).unwrap();
         let t = SpurToothInput::of_pipeline(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
         assert_eq!((t.teeth, t.module_m), (17, 0.005));
         assert!(t.profile_shift > 0.0 && t.tip_radius_m.is_some());

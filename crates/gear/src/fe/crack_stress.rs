@@ -7,9 +7,9 @@
 //! (`gearfe_fem::probe`: the element stress at the point, averaged over the elements that share
 //! it: the crack line is a line of element edges in these meshes).
 
-use super::rig::load_positions;
+use super::mesh_tooth::load_positions;
 use super::tooth::{solve_positions, LoadPosition};
-use crate::geometry::config::{GearPipeline, MeshConfig};
+use crate::geometry::config::{GearFile, MeshConfig};
 use gearfe_fem::probe::{stress_at, PointLocator};
 use gearfe_fem::{Analysis, FemError, Material};
 use gearfe_msh::Mesh;
@@ -132,7 +132,7 @@ pub fn crack_line_stress(
 /// [`crack_line_stress`] of the cracked mesh `m` of the pipeline, given its closed (uncracked)
 /// mesh `closed`: the pipeline's `[fe]`, load positions and crack line (mouth, direction, depth).
 pub fn closed_crack_line_stress(
-    p: &GearPipeline,
+    p: &GearFile,
     m: &MeshConfig,
     closed: &Mesh,
     samples: usize,

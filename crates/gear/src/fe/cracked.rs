@@ -14,9 +14,9 @@
 
 use super::crack::{close_crack, crack_faces};
 use super::mesh_cycle::{cycle_mean, mesh_cycle, CyclePoint, GearTeeth, PairGeometry, Slice};
-use super::rig::tooth_of_mesh;
+use super::mesh_tooth::tooth_of_mesh;
 use super::tooth::ToothStiffness;
-use crate::geometry::config::{GearPipeline, MeshConfig};
+use crate::geometry::config::{GearFile, MeshConfig};
 use crate::geometry::crack::RootCrackGeometry;
 use crate::geometry::geo::Teeth;
 use serde::Serialize;
@@ -85,7 +85,7 @@ impl CrackedMeshStiffness {
 
 /// The cracked meshes of gear `g` of `stage` at level `refine`, by increasing depth.
 pub fn crack_meshes<'a>(
-    p: &'a GearPipeline,
+    p: &'a GearFile,
     stage: &str,
     g: usize,
     refine: f64,
@@ -148,7 +148,7 @@ pub fn with_added_compliance(
 
 /// The cracked tooth of mesh `m` (a cracked mesh), against the healthy model's tooth `healthy`.
 pub fn cracked_tooth(
-    p: &GearPipeline,
+    p: &GearFile,
     dir: &Path,
     m: &MeshConfig,
     healthy: &ToothStiffness,
@@ -191,7 +191,7 @@ pub fn cracked_tooth(
 
 /// The transverse geometry of a spur stage's pair and its contact compliance (Yang & Lin, as in
 /// [`super::stage`]).
-fn pair_geometry(p: &GearPipeline, stage: &str) -> Result<(PairGeometry, f64), String> {
+fn pair_geometry(p: &GearFile, stage: &str) -> Result<(PairGeometry, f64), String> {
     let st = p.stage(stage).map_err(|e| e.to_string())?;
     if st.helix_angle_deg != 0.0 {
         return Err(format!(
@@ -226,7 +226,7 @@ fn pair_geometry(p: &GearPipeline, stage: &str) -> Result<(PairGeometry, f64), S
 /// (see the module doc), which changes by < 0.5 % between levels (`crates/gear/tests/crack_fe.rs`),
 /// so the healthy teeth of one level and the crack of another combine.
 pub fn crack_meshes_for_level<'a>(
-    p: &'a GearPipeline,
+    p: &'a GearFile,
     stage: &str,
     g: usize,
     refine: f64,
@@ -253,7 +253,7 @@ pub fn crack_meshes_for_level<'a>(
 /// cracked tooth and the mesh cycle with it, on the healthy teeth `[pinion, wheel]` of the
 /// stage's healthy run (same steps per pitch, so the same angles as its curve).
 pub fn cracked_stage(
-    p: &GearPipeline,
+    p: &GearFile,
     dir: &Path,
     stage: &str,
     refine: f64,

@@ -18,7 +18,7 @@
 //! mean δ = Σ δ_j / n (work-conjugate to the uniform line load) and k = F/δ.
 
 use super::tooth::SectionSpec;
-use crate::geometry::config::{GearPipeline, MeshConfig};
+use crate::geometry::config::{GearFile, MeshConfig};
 use crate::geometry::contact_line::HelicalSlicing;
 use gearfe_fem::{assemble, factorize, post, solve, Analysis, LoadCase, LoadKind, Model};
 use gearfe_msh::Mesh;
@@ -122,7 +122,7 @@ fn helical_normal(
 /// line loaded along `load`, on the whole strips (`load_k_s{j}`) or on their middle halves
 /// (`half_strips`: `half_load_k_s{j}`, the same positions at half the width on the same mesh).
 pub fn helical_tooth_3d(
-    p: &GearPipeline,
+    p: &GearFile,
     m: &MeshConfig,
     mesh: &Mesh,
     load: LineLoad,
@@ -156,7 +156,7 @@ pub fn helical_tooth_3d(
             let t = [b[0] - c[0], b[1] - c[1]];
             let tn = t[0].hypot(t[1]);
             let t = [t[0] / tn, t[1] / tn];
-            // as fe::rig: the inward normal of the +x flank has a negative x part
+            // as fe::mesh_tooth: the inward normal of the +x flank has a negative x part
             let n = [t[1], -t[0]];
             (a, t, if n[0] > 0.0 { [-n[0], -n[1]] } else { n })
         })

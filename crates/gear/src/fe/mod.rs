@@ -6,6 +6,6 @@ pub mod crack_stress;
 pub mod cracked;
 pub mod helical3d;
 pub mod mesh_cycle;
-pub mod rig;
+pub mod mesh_tooth;
 pub mod stage;
 pub mod tooth;

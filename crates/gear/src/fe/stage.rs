@@ -8,9 +8,9 @@
 use super::mesh_cycle::{
     cycle_mean, face_slices, mesh_cycle_sliced, CyclePoint, GearTeeth, PairGeometry, Slice,
 };
-use super::rig::tooth_of_mesh;
+use super::mesh_tooth::tooth_of_mesh;
 use super::tooth::ToothStiffness;
-use crate::geometry::config::{GearPipeline, MeshConfig};
+use crate::geometry::config::{GearFile, MeshConfig};
 use serde::Serialize;
 use std::path::Path;
 
@@ -162,7 +162,7 @@ pub fn pair_curves(cycle: &[CyclePoint], teeth: [u32; 2]) -> Vec<PairCurve> {
 /// The whole-gear 2-D mesh of gear `g` of `stage` at mesh level `refine` (the model used for
 /// stiffness; `rig_gears.toml` has coarse 2, default 1, fine 0.5).
 pub fn model_mesh<'a>(
-    p: &'a GearPipeline,
+    p: &'a GearFile,
     stage: &str,
     g: usize,
     refine: f64,
@@ -179,17 +179,13 @@ pub fn model_mesh<'a>(
 
 /// Runs both gears of a spur stage and the mesh cycle on the default meshes (`refine = 1`).
 /// `dir` is the folder of the pipeline file (mesh paths are relative to it).
-pub fn stage_stiffness(
-    p: &GearPipeline,
-    dir: &Path,
-    stage: &str,
-) -> Result<StageStiffness, String> {
+pub fn stage_stiffness(p: &GearFile, dir: &Path, stage: &str) -> Result<StageStiffness, String> {
     stage_stiffness_at(p, dir, stage, 1.0)
 }
 
 /// [`stage_stiffness`] on the meshes of level `refine` (coarse 2, default 1, fine 0.5).
 pub fn stage_stiffness_at(
-    p: &GearPipeline,
+    p: &GearFile,
     dir: &Path,
     stage: &str,
     refine: f64,

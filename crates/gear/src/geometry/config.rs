@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 
 /// The whole file, every default filled in ([`defaults`]).
 #[derive(Clone, Debug)]
-pub struct GearPipeline {
+pub struct GearFile {
     /// Basic rack of all gears.
     pub rack: BasicRack,
     /// Gear stages (pairs).
@@ -138,11 +138,11 @@ impl MeshConfig {
     }
 }
 
-impl GearPipeline {
+impl GearFile {
     /// Parses the TOML text and fills in the defaults (`label` names the file in errors).
-    pub fn from_toml(text: &str, label: &str) -> Result<GearPipeline> {
-        let file: defaults::GearFile =
-            toml::from_str(text).map_err(|e| GeometryError::Pipeline {
+    pub fn from_toml(text: &str, label: &str) -> Result<GearFile> {
+        let file: defaults::DefaultsFile =
+            toml::from_str(text).map_err(|e| GeometryError::LpmFile {
                 path: label.to_string(),
                 reason: e.to_string(),
             })?;
@@ -150,8 +150,8 @@ impl GearPipeline {
     }
 
     /// Reads and parses a file.
-    pub fn load(path: &Path) -> Result<GearPipeline> {
-        let text = std::fs::read_to_string(path).map_err(|e| GeometryError::Pipeline {
+    pub fn load(path: &Path) -> Result<GearFile> {
+        let text = std::fs::read_to_string(path).map_err(|e| GeometryError::LpmFile {
             path: path.display().to_string(),
             reason: e.to_string(),
         })?;
@@ -405,8 +405,8 @@ pub fn mesh_with_gmsh(
 /// Writes every mesh's `.geo` into `out_dir` and, if `run`, meshes it with gmsh. Returns the
 /// files written.
 pub fn generate(config: &Path, out_dir: &Path, run: bool) -> Result<Vec<PathBuf>> {
-    let p = GearPipeline::load(config)?;
-    let io = |e: std::io::Error, f: &Path| GeometryError::Pipeline {
+    let p = GearFile::load(config)?;
+    let io = |e: std::io::Error, f: &Path| GeometryError::LpmFile {
         path: f.display().to_string(),
         reason: e.to_string(),
     };

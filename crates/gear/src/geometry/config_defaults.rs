@@ -1,10 +1,10 @@
 //! The gear file as written, where entries may be left out, and its expansion into a
-//! [`GearPipeline`] with the defaults of `defaults.toml` (built in): a stage's gear data and the
+//! [`GearFile`] with the defaults of `defaults.toml` (built in): a stage's gear data and the
 //! material are enough. Every default is a multiple of the stage's normal module, taken from the
 //! rig's gear file so that the rig's stages expand to exactly their explicit entries; the reasons
 //! are in `defaults.toml` and `meshes/gears/README.md`. An entry in the file always wins.
 
-use super::{GearPipeline, MeshConfig, StageConfig};
+use super::{GearFile, MeshConfig, StageConfig};
 use crate::fe::config::FeConfig;
 use crate::geometry::crack::CrackSpec;
 use crate::geometry::error::{GeometryError, Result};
@@ -165,7 +165,7 @@ struct FeEntries {
 /// The gear file as written.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(super) struct GearFile {
+pub(super) struct DefaultsFile {
     rack: BasicRack,
     stage: Vec<StageEntries>,
     #[serde(default)]
@@ -176,10 +176,10 @@ pub(super) struct GearFile {
     crack: Option<CrackSpec>,
 }
 
-impl GearFile {
+impl DefaultsFile {
     /// The file with every default filled in; `label` names the file in errors.
-    pub(super) fn expand(self, label: &str) -> Result<GearPipeline> {
-        let bad = |reason: String| GeometryError::Pipeline {
+    pub(super) fn expand(self, label: &str) -> Result<GearFile> {
+        let bad = |reason: String| GeometryError::LpmFile {
             path: label.to_string(),
             reason,
         };
@@ -277,7 +277,7 @@ impl GearFile {
                 }
             }
         }
-        Ok(GearPipeline {
+        Ok(GearFile {
             rack: self.rack,
             stage,
             mesh,
@@ -340,7 +340,7 @@ fn default_mesh(
 
 impl MeshConfig {
     /// Whether `self` and `o` are made from the same `.geo` text (every input of
-    /// [`GearPipeline::geo`] but `refine`, a gmsh parameter, is equal).
+    /// [`GearFile::geo`] but `refine`, a gmsh parameter, is equal).
     fn same_source_as(&self, o: &MeshConfig) -> bool {
         self.stage == o.stage
             && self.gear == o.gear

@@ -3,7 +3,7 @@
 //! explicit entries, and errors that name the file and the field. No gmsh needed.
 
 use super::super::tests::gears_dir;
-use super::super::{GearPipeline, MeshConfig};
+use super::super::{GearFile, MeshConfig};
 use super::{defaults, level_refine};
 use crate::geometry::geo::Teeth;
 use std::path::PathBuf;
@@ -21,7 +21,7 @@ fn rig_text() -> String {
 }
 
 /// The model meshes (whole-gear 2-D, no crack or strip override) of a stage, by file name.
-fn model_meshes<'a>(p: &'a GearPipeline, stage: &str) -> Vec<&'a MeshConfig> {
+fn model_meshes<'a>(p: &'a GearFile, stage: &str) -> Vec<&'a MeshConfig> {
     let mut v: Vec<&MeshConfig> = p
         .mesh
         .iter()
@@ -38,7 +38,7 @@ fn model_meshes<'a>(p: &'a GearPipeline, stage: &str) -> Vec<&'a MeshConfig> {
 }
 
 /// The model meshes of the pinion of a stage.
-fn pinion_meshes<'a>(p: &'a GearPipeline, stage: &str) -> Vec<&'a str> {
+fn pinion_meshes<'a>(p: &'a GearFile, stage: &str) -> Vec<&'a str> {
     model_meshes(p, stage)
         .into_iter()
         .filter(|m| m.gear == 0)
@@ -60,8 +60,8 @@ fn defaults_parse() {
 /// defaults from the module; every `.geo` can be written.
 #[test]
 fn a_pair_from_gear_data_alone_gets_meshes_and_settings_from_its_module() {
-    let p = GearPipeline::load(&user_file()).unwrap();
-    let rig = GearPipeline::load(&gears_dir().join("rig_gears.toml")).unwrap();
+    let p = GearFile::load(&user_file()).unwrap();
+    let rig = GearFile::load(&gears_dir().join("rig_gears.toml")).unwrap();
     for (stage, rig_stage, teeth) in [
         ("spur", "stage2", [21, 37]),
         ("helical", "stage1", [19, 29]),
@@ -167,8 +167,8 @@ fn rig_without_defaulted_entries() -> String {
 /// on whether it writes them out.
 #[test]
 fn rig_stages_expand_to_their_explicit_entries() {
-    let rig = GearPipeline::from_toml(&rig_text(), "rig_gears.toml").unwrap();
-    let bare = GearPipeline::from_toml(&rig_without_defaulted_entries(), "bare.toml").unwrap();
+    let rig = GearFile::from_toml(&rig_text(), "rig_gears.toml").unwrap();
+    let bare = GearFile::from_toml(&rig_without_defaulted_entries(), "bare.toml").unwrap();
     assert_eq!(bare.mesh.len(), rig.mesh.len());
     for stage in ["stage1", "stage2"] {
         let want = model_meshes(&rig, stage);
@@ -223,7 +223,7 @@ fn rig_stages_expand_to_their_explicit_entries() {
 /// The rig's file has every model mesh explicitly: nothing is added to it.
 #[test]
 fn explicit_entries_win_and_nothing_is_added_to_the_rig() {
-    let rig = GearPipeline::from_toml(&rig_text(), "rig_gears.toml").unwrap();
+    let rig = GearFile::from_toml(&rig_text(), "rig_gears.toml").unwrap();
     let t: toml::Table = rig_text().parse().unwrap();
     assert_eq!(rig.mesh.len(), t["mesh"].as_array().unwrap().len());
     // An explicit entry replaces the default of its gear and level only.
@@ -231,7 +231,7 @@ fn explicit_entries_win_and_nothing_is_added_to_the_rig() {
         + "\n[[mesh]]\ngeo = \"my_pinion\"\nmsh = \"my_pinion_fine.msh\"\nstage = \"spur\"\ngear = 0\n\
            dim = 2\nteeth = \"whole\"\nsizes = { strip = 4e-5, flank = 4e-4, body = 1e-3, grow = 0.005 }\n\
            refine = \"fine\"\npoint_step_m = 5e-5\n";
-    let p = GearPipeline::from_toml(&text, "mine.toml").unwrap();
+    let p = GearFile::from_toml(&text, "mine.toml").unwrap();
     assert_eq!(
         pinion_meshes(&p, "spur"),
         [
@@ -247,7 +247,7 @@ fn explicit_entries_win_and_nothing_is_added_to_the_rig() {
 #[test]
 fn default_names_do_not_clash() {
     let text = user_text().replace("teeth = [19, 29]", "teeth = [21, 29]");
-    let p = GearPipeline::from_toml(&text, "mine.toml").unwrap();
+    let p = GearFile::from_toml(&text, "mine.toml").unwrap();
     assert_eq!(
         pinion_meshes(&p, "helical"),
         [
@@ -288,7 +288,7 @@ fn errors_name_the_file_and_the_field() {
         ),
     ];
     for (i, (t, needle)) in cases.iter().enumerate() {
-        let e = GearPipeline::from_toml(t, "my_gears.toml")
+        let e = GearFile::from_toml(t, "my_gears.toml")
             .unwrap_err()
             .to_string();
         assert!(
@@ -297,7 +297,7 @@ fn errors_name_the_file_and_the_field() {
         );
     }
     // the level's field, as the parser shows it
-    let e = GearPipeline::from_toml(&cases[3].0, "my_gears.toml")
+    let e = GearFile::from_toml(&cases[3].0, "my_gears.toml")
         .unwrap_err()
         .to_string();
     assert!(e.contains("refine = \"medium\""), "{e}");

@@ -11,8 +11,8 @@ pub(crate) fn gears_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> GearPipeline {
-    GearPipeline::load(&gears_dir().join("rig_gears.toml")).unwrap()
+fn pipeline() -> GearFile {
+    GearFile::load(&gears_dir().join("rig_gears.toml")).unwrap()
 }
 
 #[test]
@@ -261,7 +261,7 @@ fn committed_2d_meshes_have_strips_at_the_radii_and_nodes_on_the_profile() {
 fn pipeline_errors_name_the_field() {
     let text = std::fs::read_to_string(gears_dir().join("rig_gears.toml")).unwrap();
     let bad = text.replacen("normal_module_m", "normal_modul_m", 1);
-    let e = GearPipeline::from_toml(&bad, "rig.toml")
+    let e = GearFile::from_toml(&bad, "rig.toml")
         .unwrap_err()
         .to_string();
     assert!(

@@ -21,7 +21,7 @@ pub enum GeometryError {
     Infeasible(String),
     /// A pipeline (TOML) file that cannot be read or parsed.
     #[error("{path}: {reason}")]
-    Pipeline {
+    LpmFile {
         /// File path.
         path: String,
         /// Parser or I/O message.

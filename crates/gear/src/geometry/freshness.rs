@@ -1,6 +1,6 @@
 //! Is a mesh still made from the geometry the gear pipeline describes now?
 //!
-//! The `.geo` source is a pure function of the pipeline ([`GearPipeline::geo`]), and every `.msh`
+//! The `.geo` source is a pure function of the pipeline ([`GearFile::geo`]), and every `.msh`
 //! is meshed from the `.geo` beside it. So a mesh is *fresh* when its `.msh` exists and the
 //! `.geo` on disk equals what the code writes now; otherwise the geometry (or the code that
 //! writes it) changed since the mesh was made, and using the mesh would give a silently wrong
@@ -8,7 +8,7 @@
 //! exactly what to do where it is not; [`ensure_stage_meshes`] does it for every mesh the FE
 //! stiffness of a stage reads (so a new gear file needs no committed meshes).
 
-use super::config::{mesh_with_gmsh, GearPipeline, MeshConfig};
+use super::config::{mesh_with_gmsh, GearFile, MeshConfig};
 use crate::fe::cracked::crack_meshes_for_level;
 use crate::fe::stage::model_mesh;
 use std::path::Path;
@@ -34,7 +34,7 @@ pub enum Ensured {
 }
 
 /// The state of mesh `m` of `p`, whose files live in `dir`.
-pub fn mesh_state(p: &GearPipeline, dir: &Path, m: &MeshConfig) -> Result<MeshState, String> {
+pub fn mesh_state(p: &GearFile, dir: &Path, m: &MeshConfig) -> Result<MeshState, String> {
     if !dir.join(&m.msh).is_file() {
         return Ok(MeshState::Missing);
     }
@@ -50,7 +50,7 @@ pub fn mesh_state(p: &GearPipeline, dir: &Path, m: &MeshConfig) -> Result<MeshSt
 /// running `gmsh` (the program name or path) on a newly written `.geo`. Without gmsh the error
 /// names the mesh, why it cannot be used, and how to fix it.
 pub fn ensure_mesh(
-    p: &GearPipeline,
+    p: &GearFile,
     dir: &Path,
     m: &MeshConfig,
     gmsh: &str,
@@ -85,7 +85,7 @@ pub fn ensure_mesh(
 /// pinions of that level. `file` is the gear file (the meshes live beside it; errors name it).
 /// Returns the meshes made, each with the state it was in.
 pub fn ensure_stage_meshes(
-    p: &GearPipeline,
+    p: &GearFile,
     file: &Path,
     stage: &str,
     refine: f64,

@@ -32,7 +32,7 @@ pub mod pair;
 pub mod profile;
 pub mod rack;
 
-pub use config::{generate, GearPipeline};
+pub use config::{generate, GearFile};
 pub use error::{GeometryError, Result};
 pub use gear::{Gear, GearSpec};
 pub use geo::{write_geo_2d, MeshSizes, Section2d, Teeth};

@@ -16,7 +16,7 @@
 use super::{CaseRaw, DynamicModel};
 use crate::error::LpmError;
 use crate::indicators as ind;
-use crate::pipeline::response_settings::{signal_catalogue, OperatingSweep};
+use crate::lpm_file::response_settings::{signal_catalogue, OperatingSweep};
 use crate::spectrum::{amplitude_spectrum, top_peaks, Line, Peak};
 use rayon::prelude::*;
 use serde::Serialize;

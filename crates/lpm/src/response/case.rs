@@ -8,7 +8,7 @@ use super::preload::StaticState;
 use super::system::DynSystem;
 use super::DynamicModel;
 use crate::error::LpmError;
-use crate::pipeline::response_settings::Discard;
+use crate::lpm_file::response_settings::Discard;
 
 /// One simulated case before signal analysis.
 #[derive(Debug, Clone)]
@@ -23,7 +23,7 @@ pub struct CaseRaw {
     pub discarded_revolutions: usize,
     pub steady_state_detected: bool,
     pub periodicity_residual: f64,
-    /// Signals in [`signal_catalogue`](crate::pipeline::response_settings::signal_catalogue)
+    /// Signals in [`signal_catalogue`](crate::lpm_file::response_settings::signal_catalogue)
     /// order, `record_revolutions × N` samples.
     pub signals: Vec<Vec<f64>>,
     pub contact_loss_fraction: Vec<f64>,

@@ -4,9 +4,9 @@
 //! - Rayleigh: `C = α M + β K_mean`.
 
 use super::system;
+use crate::lpm_file::response_settings::Damping;
 use crate::modal::Modes;
 use crate::model::Model;
-use crate::pipeline::response_settings::Damping;
 
 /// C for `damping`, with `mass` the dense mass matrix of `model` and `modes` its modes.
 pub(super) fn damping_matrix(

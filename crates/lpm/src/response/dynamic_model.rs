@@ -13,10 +13,10 @@ use super::system::{self, DynSystem};
 use super::SweepRequest;
 use crate::campbell::speed_ratios;
 use crate::error::LpmError;
+use crate::lpm_file::response_settings::{MeshInput, ResponseSettings};
+use crate::lpm_file::LpmFile;
 use crate::modal::{solve_model, Modes};
 use crate::model::{Model, SpringKind};
-use crate::pipeline::response_settings::{MeshInput, ResponseSettings};
-use crate::pipeline::Pipeline;
 use crate::stiffness_file::{MeshStiffness, StiffnessFile};
 
 /// Per-mesh data fixed for the LPM file.
@@ -41,7 +41,7 @@ pub(super) struct MeshInfo {
 /// The time-domain model of one LPM file (module docs).
 #[derive(Debug, Clone)]
 pub struct DynamicModel {
-    pub pipeline: Pipeline,
+    pub pipeline: LpmFile,
     pub settings: ResponseSettings,
     pub model: Model,
     /// Modes of the mean-stiffness model (damping, rigid modes, reporting).
@@ -88,7 +88,7 @@ fn dense_direction(v: &[(usize, f64)], n: usize) -> Vec<f64> {
 }
 
 /// Rotation of each gear per rotation of the input gear; every gear must be linked to it.
-fn gear_ratios(p: &Pipeline, input_gear: &str) -> Result<Vec<f64>, LpmError> {
+fn gear_ratios(p: &LpmFile, input_gear: &str) -> Result<Vec<f64>, LpmError> {
     let ratios_opt = speed_ratios(p, input_gear);
     let mut ratios = Vec::new();
     for (g, r) in p.gears.iter().zip(&ratios_opt) {
@@ -105,7 +105,7 @@ fn gear_ratios(p: &Pipeline, input_gear: &str) -> Result<Vec<f64>, LpmError> {
 /// The gear meshes of `model` with their tooth counts, stiffness entries and tooth
 /// modifications.
 fn mesh_infos(
-    p: &Pipeline,
+    p: &LpmFile,
     model: &Model,
     settings: &ResponseSettings,
     stiffness: Option<(&StiffnessFile, &str)>,
@@ -221,7 +221,7 @@ impl DynamicModel {
     /// Prepare an LPM file (stiffness overrides applied to a copy; applying them again is
     /// harmless) for the response. `cracked_mesh` overrides the settings' choice.
     pub fn new(
-        pipeline: &Pipeline,
+        pipeline: &LpmFile,
         stiffness: Option<(&StiffnessFile, &str)>,
         cracked_mesh: Option<&str>,
     ) -> Result<DynamicModel, LpmError> {

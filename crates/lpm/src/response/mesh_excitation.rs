@@ -26,7 +26,7 @@
 //!   d_out/L)`; a no-load TE table adds the same `te(θ)` to every pair.
 
 use crate::error::LpmError;
-use crate::pipeline::response_settings::MeshInput;
+use crate::lpm_file::response_settings::MeshInput;
 use crate::stiffness_file::MeshStiffness;
 
 /// A periodic function of the pinion angle (period 360°), linear between samples.

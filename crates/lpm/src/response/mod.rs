@@ -40,7 +40,7 @@ pub mod step;
 pub mod system;
 
 use crate::error::LpmError;
-use crate::pipeline::Pipeline;
+use crate::lpm_file::LpmFile;
 use crate::stiffness_file::StiffnessFile;
 use rayon::prelude::*;
 
@@ -69,7 +69,7 @@ pub struct SweepRequest {
 /// to a copy of `pipeline` (so a pipeline that already has them applied is fine) and its curves
 /// drive the meshes.
 pub fn run_sweep(
-    pipeline: &Pipeline,
+    pipeline: &LpmFile,
     stiffness: Option<(&StiffnessFile, &str)>,
     req: &SweepRequest,
 ) -> Result<ResponseReport, LpmError> {

@@ -5,7 +5,7 @@
 use super::analysis::{CaseAnalysis, Indicators, OperatingPoint};
 use super::damage::DamageModal;
 use super::{CaseRaw, DynamicModel};
-use crate::pipeline::response_settings::{signal_catalogue, Contact, Damping, Discard};
+use crate::lpm_file::response_settings::{signal_catalogue, Contact, Damping, Discard};
 use crate::spectrum::Peak;
 use serde::Serialize;
 use std::collections::BTreeMap;

@@ -14,7 +14,7 @@
 //!   `½ k̇_j Δ_j²`), the work of the stiffness variation.
 
 use super::mesh_excitation::MeshExcitation;
-use crate::pipeline::response_settings::Contact;
+use crate::lpm_file::response_settings::Contact;
 
 /// Row-major dense n×n matrix–vector product `y = A x`.
 pub fn matvec(a: &[f64], x: &[f64], y: &mut [f64]) {

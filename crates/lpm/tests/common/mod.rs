@@ -3,11 +3,11 @@
 #![allow(dead_code)]
 
 use gearfe_lpm::stiffness_file::{CrackedMesh, Direction, MeshCurve, MeshStiffness, StiffnessFile};
-use gearfe_lpm::Pipeline;
+use gearfe_lpm::LpmFile;
 use std::path::Path;
 
-pub fn paper() -> Pipeline {
-    Pipeline::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../pipelines/paper_table6.toml"))
+pub fn paper() -> LpmFile {
+    LpmFile::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../pipelines/paper_table6.toml"))
         .unwrap()
 }
 

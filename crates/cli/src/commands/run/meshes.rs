@@ -5,7 +5,7 @@
 //! is not (`gearfe_gear::geometry::freshness`).
 
 use super::rig::Rig;
-use gearfe_gear::geometry::config::GearPipeline;
+use gearfe_gear::geometry::config::GearFile;
 use gearfe_gear::geometry::freshness::ensure_stage_meshes;
 use std::path::Path;
 
@@ -19,7 +19,7 @@ pub fn ensure_meshes(rig: &Rig) -> Result<Vec<String>, String> {
 /// The meshes of `gearfe stiffness --gears FILE --stage STAGE|all --level LEVEL`, with the gmsh
 /// on PATH.
 pub fn ensure_for_stiffness(file: &Path, stage: &str, level: &str) -> Result<(), String> {
-    let p = GearPipeline::load(file).map_err(|e| e.to_string())?;
+    let p = GearFile::load(file).map_err(|e| e.to_string())?;
     let stages: Vec<&str> = if stage == "all" {
         p.stage.iter().map(|s| s.name.as_str()).collect()
     } else {
@@ -30,7 +30,7 @@ pub fn ensure_for_stiffness(file: &Path, stage: &str, level: &str) -> Result<(),
 }
 
 fn ensure_gear_meshes(
-    p: &GearPipeline,
+    p: &GearFile,
     file: &Path,
     stages: &[&str],
     refine: f64,

@@ -8,11 +8,11 @@
 
 use super::rig::Rig;
 use gearfe_lpm::campbell::campbell;
+use gearfe_lpm::lpm_file::CampbellSpec;
 use gearfe_lpm::mac::{pair_modes, UNAMBIGUOUS};
-use gearfe_lpm::pipeline::CampbellSpec;
 use gearfe_lpm::report::ModalReport;
 use gearfe_lpm::stiffness_file::StiffnessFile;
-use gearfe_lpm::{Modes, Pipeline};
+use gearfe_lpm::{LpmFile, Modes};
 use std::path::Path;
 
 /// One excitation at the operating speed and the natural frequency nearest to it.
@@ -33,7 +33,7 @@ pub struct ModalRuns {
     /// Names overridden by stiffness.json.
     pub overridden: Vec<String>,
     /// The LPM file as read (the paper's values).
-    pub paper_pipeline: Pipeline,
+    pub paper_pipeline: LpmFile,
     /// Excitations at the operating speed, against the FE model's modes.
     pub interference: Vec<Interference>,
     /// For each FE-model mode: the paper-model mode with the same shape (0-based) and their
@@ -55,7 +55,7 @@ impl ModalRuns {
 /// `gearfe modal`'s solve and files, with the interference diagram over the speed of the
 /// rig's input gear.
 fn solve_and_write(
-    p: &Pipeline,
+    p: &LpmFile,
     dir: &Path,
     reference: &str,
 ) -> Result<(ModalReport, Modes), String> {
@@ -69,7 +69,7 @@ fn solve_and_write(
 
 /// Gear-rotation and mesh excitations (the harmonics of the LPM file's `[campbell]`) at the
 /// operating speed of the input gear; none without a `[campbell]` table.
-fn interference(rig: &Rig, p: &Pipeline, modes: &Modes) -> Vec<Interference> {
+fn interference(rig: &Rig, p: &LpmFile, modes: &Modes) -> Vec<Interference> {
     let o = &rig.operating;
     let Some(c) = &p.campbell else {
         return Vec::new();

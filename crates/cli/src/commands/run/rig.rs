@@ -2,9 +2,9 @@
 //! shafts and bearings, and the lumped-parameter model; the operating point; the FE settings.
 //! Loading it loads and checks every part, and the parts against each other.
 
-use gearfe_components::pipeline::Components;
-use gearfe_gear::geometry::config::GearPipeline;
-use gearfe_lpm::Pipeline;
+use gearfe_components::components_file::ComponentsFile;
+use gearfe_gear::geometry::config::GearFile;
+use gearfe_lpm::LpmFile;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -84,7 +84,7 @@ fn tidy(p: &Path) -> PathBuf {
 /// Every bearing that `fe.bearing_fe.<level>` names is a bearing of the components file with an
 /// `fe` model.
 fn check_bearing_fe(
-    c: &Components,
+    c: &ComponentsFile,
     file: &Path,
     level: &str,
     names: &[String],
@@ -120,11 +120,11 @@ pub struct Rig {
     pub file: PathBuf,
     pub name: String,
     pub gears_file: PathBuf,
-    pub gears: GearPipeline,
+    pub gears: GearFile,
     pub components_file: PathBuf,
-    pub components: Components,
+    pub components: ComponentsFile,
     pub lpm_file: PathBuf,
-    pub lpm: Pipeline,
+    pub lpm: LpmFile,
     pub operating: Operating,
     /// Mesh level: coarse, default or fine.
     pub level: String,
@@ -149,11 +149,10 @@ impl Rig {
         let gears_file = tidy(&dir.join(&t.parts.gears));
         let components_file = tidy(&dir.join(&t.parts.components));
         let lpm_file = tidy(&dir.join(&t.parts.lpm));
-        let gears =
-            GearPipeline::load(&gears_file).map_err(|e| format!("{name}: parts.gears: {e}"))?;
-        let components = Components::load(&components_file)
+        let gears = GearFile::load(&gears_file).map_err(|e| format!("{name}: parts.gears: {e}"))?;
+        let components = ComponentsFile::load(&components_file)
             .map_err(|e| format!("{name}: parts.components: {e}"))?;
-        let lpm = Pipeline::load(&lpm_file).map_err(|e| format!("{name}: parts.lpm: {e}"))?;
+        let lpm = LpmFile::load(&lpm_file).map_err(|e| format!("{name}: parts.lpm: {e}"))?;
         let level = level.unwrap_or(&t.fe.level).to_string();
         super::super::stiffness::level_refine(&level)
             .map_err(|e| format!("{name}: fe.level: {e}"))?;
@@ -259,7 +258,7 @@ impl Rig {
 
     /// The components as this run computes them: the FE models of the bearings that
     /// `fe.bearing_fe.<level>` does not name are left out (those bearings are Palmgren / Harris).
-    pub fn components_for_level(&self) -> Components {
+    pub fn components_for_level(&self) -> ComponentsFile {
         let mut c = self.components.clone();
         for b in &mut c.bearings {
             if !self.bearing_fe.contains(&b.name) {

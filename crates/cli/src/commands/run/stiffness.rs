@@ -17,7 +17,7 @@ use crate::commands::stiffness::{
 };
 use gearfe_components::bearing::fe::mesh_paths;
 use gearfe_components::bearing::phases;
-use gearfe_components::pipeline::Components;
+use gearfe_components::components_file::ComponentsFile;
 use gearfe_gear::fe::cracked::crack_meshes_for_level;
 use gearfe_gear::fe::stage::model_mesh;
 use gearfe_lpm::stiffness_file::StiffnessFile;
@@ -56,7 +56,7 @@ const DEFORMED_SVG: &str = "bearing_deformed.svg";
 /// and for each bearing computed by FE its two phase meshes with their `.geo` (whose text
 /// decides whether the mesh is fresh). `c` is the run's [`Rig::components_for_level`]. Files
 /// that do not exist yet are left out: the step itself reports or makes them.
-fn components_inputs(c: &Components) -> Vec<PathBuf> {
+fn components_inputs(c: &ComponentsFile) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = c.shafts.iter().map(|s| c.path(&s.mesh)).collect();
     for b in c.bearings.iter().filter(|b| b.fe.is_some()) {
         for (phase, _) in phases(b) {
@@ -281,7 +281,7 @@ mod tests {
     #[test]
     fn components_inputs_of_the_committed_part_file() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-        let c = Components::load(&root.join("pipelines/components.toml")).unwrap();
+        let c = ComponentsFile::load(&root.join("pipelines/components.toml")).unwrap();
         let names = |fe: &[&str]| -> Vec<String> {
             let mut c = c.clone();
             for b in &mut c.bearings {

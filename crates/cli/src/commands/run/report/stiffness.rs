@@ -4,13 +4,13 @@
 use super::{e4, opt, ratio, Report};
 use crate::commands::run::plot::Group;
 use crate::commands::run::rig::Rig;
-use gearfe_gear::analytic::rig::{rig_row, rig_stages, RigRow};
+use gearfe_gear::analytic::stage_comparison::{analytic_stages, stage_comparison, StageComparison};
 use std::fmt::Write as _;
 
 /// The analytical rows (PEM, ISO 6336) of the gear stages, by the stage's name in the gear
 /// file (the stage of the same tooth numbers).
-pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<RigRow, String>)> {
-    match rig_stages(&rig.gears) {
+pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<StageComparison, String>)> {
+    match analytic_stages(&rig.gears) {
         Ok(stages) => stages
             .iter()
             .map(|s| {
@@ -22,7 +22,7 @@ pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<RigRow, String>)
                     .map(|g| g.name.clone())
                     .unwrap_or_else(|| s.name.to_string());
                 // The loop torque on each pinion (in the paper's rig both sit on the input shaft).
-                let row = rig_row(s, rig.operating.torque_n_m).map_err(|e| e.to_string());
+                let row = stage_comparison(s, rig.operating.torque_n_m).map_err(|e| e.to_string());
                 (key, row)
             })
             .collect(),
@@ -32,7 +32,7 @@ pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<RigRow, String>)
 
 /// The FE value `k` of mesh `m` normal to the flank, comparable with the paper's Table 2 K_m
 /// (`k_t / cosⁿβ` of a transverse FE value, n the LPM file's `helix_cos_power`).
-fn normal(r: &Report, m: &gearfe_lpm::pipeline::MeshSpec, k: f64) -> f64 {
+fn normal(r: &Report, m: &gearfe_lpm::lpm_file::MeshSpec, k: f64) -> f64 {
     let direction = r
         .stiffness
         .content
@@ -49,7 +49,7 @@ fn normal(r: &Report, m: &gearfe_lpm::pipeline::MeshSpec, k: f64) -> f64 {
 }
 
 /// The FE mean of mesh `m` normal to the flank (see [`normal`]), if the FE computed it.
-pub(super) fn normal_mean(r: &Report, m: &gearfe_lpm::pipeline::MeshSpec) -> Option<f64> {
+pub(super) fn normal_mean(r: &Report, m: &gearfe_lpm::lpm_file::MeshSpec) -> Option<f64> {
     let fe = r.stiffness.content.gear_meshes.get(&m.name)?;
     Some(normal(r, m, fe.mean_n_per_m))
 }

@@ -20,7 +20,7 @@ use super::Result;
 
 /// One stage of the rig.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RigStage {
+pub struct AnalyticStage {
     /// "stage 1 (helical)" or "stage 2 (spur)".
     pub name: &'static str,
     /// Teeth.
@@ -48,7 +48,7 @@ pub struct RigStage {
 }
 
 /// The two stages of the gear pipeline file (`stage1`, `stage2`).
-pub fn rig_stages(p: &crate::geometry::config::GearPipeline) -> Result<Vec<RigStage>> {
+pub fn analytic_stages(p: &crate::geometry::config::GearFile) -> Result<Vec<AnalyticStage>> {
     let fe =
         p.fe.as_ref()
             .ok_or_else(|| super::AnalyticError("the gear pipeline has no [fe] table".into()))?;
@@ -63,7 +63,7 @@ pub fn rig_stages(p: &crate::geometry::config::GearPipeline) -> Result<Vec<RigSt
         let pair = p
             .pair(st)
             .map_err(|e| super::AnalyticError(e.to_string()))?;
-        out.push(RigStage {
+        out.push(AnalyticStage {
             name,
             teeth: (st.teeth[0], st.teeth[1]),
             normal_module_m: st.normal_module_m,
@@ -86,9 +86,9 @@ pub fn rig_stages(p: &crate::geometry::config::GearPipeline) -> Result<Vec<RigSt
 
 /// Results for one stage.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RigRow {
+pub struct StageComparison {
     /// The stage.
-    pub stage: RigStage,
+    pub stage: AnalyticStage,
     /// Profile shift coefficients (equal split).
     pub profile_shift: (f64, f64),
     /// PEM mesh cycle, plane stress (E).
@@ -97,11 +97,11 @@ pub struct RigRow {
     pub pem_plane_strain: MeshCycle,
     /// ISO Method B at F_t/b ≥ 100 N/mm.
     pub iso: IsoStiffness,
-    /// ISO Method B at the pinion torque of [`rig_row`].
+    /// ISO Method B at the pinion torque of [`stage_comparison`].
     pub iso_paper_load: IsoStiffness,
 }
 
-impl RigRow {
+impl StageComparison {
     /// ISO c_γα · b in N/m at its valid load.
     pub fn iso_n_per_m(&self) -> f64 {
         self.iso
@@ -109,7 +109,7 @@ impl RigRow {
     }
 }
 
-fn iso_input(s: &RigStage, shift: (f64, f64), line_load: Option<f64>) -> IsoInput {
+fn iso_input(s: &AnalyticStage, shift: (f64, f64), line_load: Option<f64>) -> IsoInput {
     IsoInput {
         normal_module_mm: s.normal_module_m * 1e3,
         teeth: s.teeth,
@@ -126,7 +126,7 @@ fn iso_input(s: &RigStage, shift: (f64, f64), line_load: Option<f64>) -> IsoInpu
     }
 }
 
-fn tooth(s: &RigStage, z: u32, x: f64, modulus: Modulus) -> SpurToothInput {
+fn tooth(s: &AnalyticStage, z: u32, x: f64, modulus: Modulus) -> SpurToothInput {
     let mut t = SpurToothInput::steel(s.normal_module_m, z, s.normal_pressure_angle_rad, x);
     t.face_width_m = s.face_width_m;
     t.bore_radius_m = Some(s.bore_radius_m);
@@ -142,7 +142,7 @@ fn tooth(s: &RigStage, z: u32, x: f64, modulus: Modulus) -> SpurToothInput {
 
 /// Computes one stage: 100 steps per mesh cycle, 200 slices for the helical stage;
 /// `pinion_torque_n_m` loads the low-load ISO value.
-pub fn rig_row(s: &RigStage, pinion_torque_n_m: f64) -> Result<RigRow> {
+pub fn stage_comparison(s: &AnalyticStage, pinion_torque_n_m: f64) -> Result<StageComparison> {
     if !(pinion_torque_n_m.is_finite() && pinion_torque_n_m > 0.0) {
         return Err(super::AnalyticError(format!(
             "{}: pinion torque must be > 0 N·m, got {pinion_torque_n_m}",
@@ -172,7 +172,7 @@ pub fn rig_row(s: &RigStage, pinion_torque_n_m: f64) -> Result<RigRow> {
     let d1_mm = f64::from(s.teeth.0) * s.normal_module_m * 1e3 / s.helix_angle_rad.cos();
     let ft = 2.0 * pinion_torque_n_m * 1e3 / d1_mm;
     let iso_paper_load = iso6336_method_b(&iso_input(s, shift, Some(ft / (s.face_width_m * 1e3))))?;
-    Ok(RigRow {
+    Ok(StageComparison {
         stage: s.clone(),
         profile_shift: shift,
         pem_plane_stress: cycle(Modulus::PlaneStress)?,
@@ -183,7 +183,7 @@ pub fn rig_row(s: &RigStage, pinion_torque_n_m: f64) -> Result<RigRow> {
 }
 
 /// Markdown table of both stages (N/m unless stated).
-pub fn rig_markdown(rows: &[RigRow]) -> String {
+pub fn comparison_markdown(rows: &[StageComparison]) -> String {
     let mut s = String::from(
         "| stage | x1 = x2 | ε_α | ε_β | PEM mean, plane stress | PEM mean, plane strain | \
          PEM min / max (plane stress) | ISO c_γα | ISO c_γα·b | ISO c_γα·b at the torque | \
@@ -222,7 +222,7 @@ mod tests {
 
     /// The paper's mean mesh stiffness (N/m): Table 2's K_m1 (stage 1, helical) and Table 3's
     /// K_m2 (stage 2, spur; "1,1456,269.020" read as 11,456,269.020, NOTES.md).
-    fn paper(r: &RigRow) -> f64 {
+    fn paper(r: &StageComparison) -> f64 {
         if r.stage.helix_angle_rad > 0.0 {
             3_283_349.660
         } else {
@@ -234,13 +234,13 @@ mod tests {
     fn rig_table() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../meshes/gears/rig_gears.toml");
-        let p = crate::geometry::config::GearPipeline::load(&dir).unwrap();
-        let rows: Vec<RigRow> = rig_stages(&p)
+        let p = crate::geometry::config::GearFile::load(&dir).unwrap();
+        let rows: Vec<StageComparison> = analytic_stages(&p)
             .unwrap()
             .iter()
-            .map(|s| rig_row(s, PAPER_TORQUE_NM).unwrap())
+            .map(|s| stage_comparison(s, PAPER_TORQUE_NM).unwrap())
             .collect();
-        println!("{}", rig_markdown(&rows));
+        println!("{}", comparison_markdown(&rows));
         for r in &rows {
             println!("{}: ISO {:?}", r.stage.name, r.iso);
             let t = tooth(

@@ -1,9 +1,9 @@
 //! The LPM file (`pipelines/paper_table6.toml`): the gear train from which [`Model`] is built.
 //!
 //! Every physical number lives in the file; the code holds only the equations (Paper eqs 5–22)
-//! and the interpretation rules selected in `[model]`. [`Pipeline::parse`] reads and validates
+//! and the interpretation rules selected in `[model]`. [`LpmFile::parse`] reads and validates
 //! the file (module `parse`; the `[response]` table in `parse_response`, its values in
-//! [`response_settings`]); [`Pipeline::build`] assembles the springs.
+//! [`response_settings`]); [`LpmFile::build`] assembles the springs.
 
 mod parse;
 mod parse_response;
@@ -124,7 +124,7 @@ pub struct CampbellSpec {
 
 /// A validated pipeline file.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Pipeline {
+pub struct LpmFile {
     pub file: String,
     pub options: ModelOptions,
     pub gears: Vec<GearSpec>,
@@ -137,18 +137,18 @@ pub struct Pipeline {
     pub response: Option<ResponseSettings>,
 }
 
-impl Pipeline {
+impl LpmFile {
     /// Read and validate an LPM file.
-    pub fn load(path: &std::path::Path) -> Result<Pipeline, LpmError> {
+    pub fn load(path: &std::path::Path) -> Result<LpmFile, LpmError> {
         let text = std::fs::read_to_string(path).map_err(|e| LpmError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Pipeline::parse(&text, &path.display().to_string())
+        LpmFile::parse(&text, &path.display().to_string())
     }
 
     /// Parse and validate LPM file text; `file` is used in error messages only.
-    pub fn parse(text: &str, file: &str) -> Result<Pipeline, LpmError> {
+    pub fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
         parse::parse(text, file)
     }
 

@@ -1,10 +1,10 @@
-//! Reading the LPM file: TOML into the validated [`Pipeline`]. Every field is checked where it
+//! Reading the LPM file: TOML into the validated [`LpmFile`]. Every field is checked where it
 //! is read; an error names the file, the field, the 1-based TOML line and what was expected.
 //! The `[response]` table is read by [`super::parse_response`].
 
 use super::{
-    BearingSpec, CampbellSpec, GearSpec, InertiaRule, LeverRadius, MeshSpec, ModelOptions,
-    Pipeline, Reference, ShaftSpec,
+    BearingSpec, CampbellSpec, GearSpec, InertiaRule, LeverRadius, LpmFile, MeshSpec, ModelOptions,
+    Reference, ShaftSpec,
 };
 use crate::error::{line_of, LpmError};
 use serde::Deserialize;
@@ -84,7 +84,7 @@ struct RawCampbell {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawPipeline {
+struct RawLpmFile {
     model: RawModel,
     gears: Vec<RawGear>,
     #[serde(default)]
@@ -206,8 +206,8 @@ impl Ctx<'_> {
 }
 
 /// Parse and validate LPM file text; `file` is used in error messages only.
-pub(super) fn parse(text: &str, file: &str) -> Result<Pipeline, LpmError> {
-    let raw: RawPipeline = toml::from_str(text).map_err(|e| LpmError::Parse {
+pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
+    let raw: RawLpmFile = toml::from_str(text).map_err(|e| LpmError::Parse {
         file: file.to_string(),
         line: e.span().map(|s| line_of(text, s.start)).unwrap_or(0),
         message: e.message().trim().to_string(),
@@ -371,7 +371,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Pipeline, LpmError> {
             &cx, r, &gears, &meshes, &shafts,
         )?),
     };
-    Ok(Pipeline {
+    Ok(LpmFile {
         file: file.to_string(),
         options,
         gears,

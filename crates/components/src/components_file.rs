@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 /// The whole file.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Components {
+pub struct ComponentsFile {
     /// Linear-elastic material of shafts, rings and rollers.
     pub material: MaterialSpec,
     /// Stepped shafts.
@@ -18,7 +18,7 @@ pub struct Components {
     /// Bearings (one entry per bearing type).
     #[serde(default)]
     pub bearings: Vec<BearingSpec>,
-    /// Directory of the file (paths inside it are relative to it); set by [`Components::load`].
+    /// Directory of the file (paths inside it are relative to it); set by [`ComponentsFile::load`].
     #[serde(skip)]
     pub dir: PathBuf,
 }
@@ -200,21 +200,21 @@ fn positive(what: &str, x: f64) -> Result<(), ComponentsError> {
     }
 }
 
-impl Components {
+impl ComponentsFile {
     /// Reads and checks a components file.
-    pub fn load(path: &Path) -> Result<Components, ComponentsError> {
+    pub fn load(path: &Path) -> Result<ComponentsFile, ComponentsError> {
         let text = std::fs::read_to_string(path).map_err(|e| ComponentsError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        let mut c = Components::parse(&text, &path.display().to_string())?;
+        let mut c = ComponentsFile::parse(&text, &path.display().to_string())?;
         c.dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Ok(c)
     }
 
     /// Parses and checks TOML text; `file` names it in errors.
-    pub fn parse(text: &str, file: &str) -> Result<Components, ComponentsError> {
-        let c: Components = toml::from_str(text)
+    pub fn parse(text: &str, file: &str) -> Result<ComponentsFile, ComponentsError> {
+        let c: ComponentsFile = toml::from_str(text)
             .map_err(|e| ComponentsError::input(file, e.to_string().trim_end().to_string()))?;
         c.check(file)?;
         Ok(c)

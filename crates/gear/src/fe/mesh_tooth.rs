@@ -4,13 +4,13 @@
 //! the run with one factorization.
 
 use super::tooth::{tooth_stiffness, LoadPosition, SectionSpec, ToothFrame, ToothStiffness};
-use crate::geometry::config::{GearPipeline, MeshConfig};
+use crate::geometry::config::{GearFile, MeshConfig};
 use crate::geometry::profile::ToothProfile;
 use gearfe_msh::Mesh;
 
 /// Load positions and tooth frame of mesh `m` of the pipeline.
 pub fn load_positions(
-    p: &GearPipeline,
+    p: &GearFile,
     m: &MeshConfig,
 ) -> Result<(Vec<LoadPosition>, ToothFrame, f64), String> {
     let (pair, strips, profile): (_, _, ToothProfile) =
@@ -53,18 +53,14 @@ pub fn load_positions(
 }
 
 /// Runs the tooth stiffness of mesh `m` (already read as `mesh`) with the pipeline's `[fe]`.
-pub fn tooth_of_mesh(
-    p: &GearPipeline,
-    m: &MeshConfig,
-    mesh: &Mesh,
-) -> Result<ToothStiffness, String> {
+pub fn tooth_of_mesh(p: &GearFile, m: &MeshConfig, mesh: &Mesh) -> Result<ToothStiffness, String> {
     tooth_of_mesh_with(p, m, mesh, false)
 }
 
 /// [`tooth_of_mesh`], loading either the whole strips (`load_k`) or their middle halves
 /// (`half_load_k`: the same positions with half the width, on the same mesh).
 pub fn tooth_of_mesh_with(
-    p: &GearPipeline,
+    p: &GearFile,
     m: &MeshConfig,
     mesh: &Mesh,
     half_strips: bool,
