@@ -227,7 +227,9 @@ fn fe_stiffness_feeds_the_lpm() {
     assert_eq!(s["shafts"].as_object().unwrap().len(), 2);
     assert_eq!(s["bearings"].as_object().unwrap().len(), 4);
     for (b, fe) in [("NJ306", true), ("NJ308", false), ("33208", false)] {
-        let model = s["bearings"][b]["load_cases"][0]["fe"]["bearing_model"].as_str().unwrap();
+        let model = s["bearings"][b]["load_cases"][0]["fe"]["bearing_model"]
+            .as_str()
+            .unwrap();
         assert_eq!(!model.starts_with("analytical"), fe, "{b}: {model}");
     }
     // Provenance of the component meshes, as for the gears.

@@ -86,7 +86,9 @@ fn with_gmsh_the_meshes_are_made_and_the_stiffness_is_iso_6336s() {
     let doc: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("stiffness.json")).unwrap())
             .unwrap();
-    let mean = doc["gear_meshes"]["spur"]["load_cases"][0]["mean_n_per_m"].as_f64().unwrap();
+    let mean = doc["gear_meshes"]["spur"]["load_cases"][0]["mean_n_per_m"]
+        .as_f64()
+        .unwrap();
     let st = p.stage("spur").unwrap();
     let iso = iso6336_method_b(&p.iso_input(st).unwrap()).unwrap();
     let iso_th = iso.mesh_stiffness_n_per_m(st.face_width_m * 1e3) / iso.c_m;
