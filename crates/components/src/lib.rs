@@ -1,6 +1,6 @@
 //! Stiffnesses of the rig's shafts and bearings for the lumped-parameter model (paper eqs 29–34).
 //!
-//! - [`pipeline`]: the physical inputs (`pipelines/components.toml`): material, stepped shafts,
+//! - [`components_file`]: the physical inputs (`pipelines/components.toml`): material, stepped shafts,
 //!   bearing catalogue and internal geometry. Code holds no physical numbers.
 //! - [`shaft`]: `.geo` generation of a stepped shaft, FE torsional stiffness between the two gear
 //!   seats (eqs 29–30, with the work-conjugate twist), FE bending at a gear seat, and the

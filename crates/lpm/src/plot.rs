@@ -17,7 +17,7 @@ type R = Result<(), Box<dyn Error>>;
 /// Font size of axis labels in these plots (px).
 const LABEL_PX: u32 = 12;
 
-/// Width of `text` at [`LABEL_PX`] in a sans-serif font, a generous estimate (px).
+/// Width of `text` at `LABEL_PX` in a sans-serif font, a generous estimate (px).
 pub fn text_width(text: &str) -> u32 {
     (text.chars().count() as u32 * LABEL_PX * 6).div_ceil(10) + 8
 }

@@ -19,8 +19,8 @@
 //!   error names the file and the line or field.
 //! - Version 1 files are still read: converted on load ([`v1`]).
 //!
-//! Files: [`v2`] the types, [`v1`] the legacy types and their conversion, [`read`] parse and
-//! check, [`check`] the checks, [`write`] the atomic writer, [`merge`] parts into one file,
+//! Files: [`v2`] the types, [`v1`] the legacy types and their conversion, [`mod@read`] parse and
+//! check, [`check`] the checks, [`mod@write`] the atomic writer, [`merge`] parts into one file,
 //! [`select`] the load case a model uses, [`provenance`].
 
 pub mod check;

@@ -1,7 +1,7 @@
 //! The `[response]` table of the LPM file, validated: operating point, damping, step rule,
 //! record, spectra, crack sweep and tooth modifications. Physical values are required (no
 //! default speed, torque or damping); numerical settings have documented defaults
-//! (`crates/lpm/README.md`). Read by [`super::parse_response`]; used by [`crate::response`].
+//! (`crates/lpm/README.md`). Read by `super::parse_response`; used by [`crate::response`].
 //!
 //! ```toml
 //! [response]
