@@ -17,10 +17,9 @@
 //! `(G w)_i < 0`, and those within 1e-9 of it), which join the active set — or, if none
 //! closes, the body is unsupported and the solve stops naming it.
 //!
-//! (Before: the saddle system `[C_AA G_A; G_Aᵀ −εI]` with ε = 1e-12 × max C_ii, in m/N against
-//! G's dimensionless O(1) entries — twenty orders below the round-off of the elimination, so
-//! LU met exact-zero or garbage pivots in the free directions: "singular" for the tapered
-//! bearings, whose zero clearance starts several rollers with one contact.)
+//! Why the Schur complement and not the regularised saddle system `[C_AA G_A; G_Aᵀ −εI]`: any
+//! ε small enough not to change the solution (m/N, against G's dimensionless O(1) entries) lies
+//! below the elimination's round-off, so the free directions give zero or garbage pivots.
 //!
 //! Releases: every contact with λ < 0 leaves at once; should an active set recur (the
 //! iteration cycling), the rest of the solve releases only the most negative one per
