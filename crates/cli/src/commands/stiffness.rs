@@ -94,16 +94,11 @@ fn with_bearing_fe(
     Ok(c)
 }
 
-/// The `refine` factor of a mesh level name (`coarse`, `default`, `fine`).
+/// The `refine` factor of a mesh level name (`coarse`, `default`, `fine`), as the gear crate's
+/// defaults file gives it ([`gearfe_gear::geometry::config::defaults::level_refine`]).
 pub fn level_refine(level: &str) -> Result<f64, String> {
-    match level {
-        "coarse" => Ok(2.0),
-        "default" => Ok(1.0),
-        "fine" => Ok(0.5),
-        other => Err(format!(
-            "mesh level `{other}`: expected coarse, default or fine"
-        )),
-    }
+    gearfe_gear::geometry::config::defaults::level_refine(level)
+        .ok_or_else(|| format!("mesh level `{level}`: expected coarse, default or fine"))
 }
 
 /// Runs the stages (and the shafts and bearings) and writes `stiffness.json`.
