@@ -5,6 +5,10 @@ use crate::error::StiffnessError;
 use crate::v2::{Direction, LoadCase, MeshCurve, StiffnessFile, SCHEMA_VERSION};
 
 /// Relative tolerance of "the same torque" and of "the tooth pairs' secants sum to the curve".
+/// Why 1e-9: serde_json writes and reads f64 exactly, so in a file of ours the sum of the few
+/// positive pair secants differs from the curve only by the summation round-off (~1e-15); the
+/// margin admits files of other writers that print ten significant digits, and stays far below
+/// any physical difference between two load cases or two stiffnesses.
 pub const REL_TOL: f64 = 1e-9;
 
 struct Checker<'a> {
