@@ -3,6 +3,8 @@
 //! [`gearfe`] builds the binary once (with the same profile as the tests) and returns a
 //! command for it, so `cargo test` alone is enough: no separate build step.
 
+pub mod source;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;

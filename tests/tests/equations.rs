@@ -16,6 +16,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use gearfe_e2e::source::{declared_fn, test_exists};
+
 /// The repository's root folder (this test's own, not `gearfe_e2e::root`'s, so that it is the
 /// checkout being tested even where the library was built in another one).
 fn root() -> PathBuf {
@@ -103,24 +105,6 @@ fn module_file(src: &Path, path: &[&str]) -> Option<PathBuf> {
     [base.with_extension("rs"), base.join("mod.rs")]
         .into_iter()
         .find(|p| p.is_file())
-}
-
-/// The name a line declares as a function (`pub(crate) const fn name<…>(`), if it does.
-fn declared_fn(line: &str) -> Option<&str> {
-    let mut s = line.trim_start();
-    for prefix in [
-        "pub(crate) ",
-        "pub(super) ",
-        "pub ",
-        "const ",
-        "async ",
-        "unsafe ",
-    ] {
-        s = s.strip_prefix(prefix).unwrap_or(s);
-    }
-    let rest = s.strip_prefix("fn ")?;
-    let end = rest.find(|c: char| !(c.is_alphanumeric() || c == '_'))?;
-    Some(&rest[..end])
 }
 
 /// The type an `impl` line (at column 0) implements for: `impl<T> Trait for Type<T> {` → Type.
@@ -232,21 +216,6 @@ fn function_doc(crates: &BTreeMap<String, PathBuf>, function: &str) -> Result<St
     ))
 }
 
-/// Whether `test` (`path/file.rs::[mod::]name`) is a `fn` of that file.
-fn test_exists(test: &str) -> Result<(), String> {
-    let (file, path) = test
-        .split_once(".rs::")
-        .ok_or_else(|| format!("`{test}` is not `path/file.rs::name`"))?;
-    let file = root().join(format!("{file}.rs"));
-    let name = path.rsplit("::").next().expect("a name");
-    let text = std::fs::read_to_string(&file).map_err(|e| format!("{}: {e}", file.display()))?;
-    if text.lines().any(|l| declared_fn(l) == Some(name)) {
-        Ok(())
-    } else {
-        Err(format!("no `fn {name}` in {}", file.display()))
-    }
-}
-
 /// The paper equations a tag names: `Paper eq 4` → [4], `Paper eqs 5–16` → 5..=16.
 fn paper_equations(tag: &str) -> Option<Vec<u32>> {
     let rest = tag
@@ -313,7 +282,7 @@ fn every_row_of_the_equation_map_resolves() {
             fail("no test named".into());
         }
         for t in &r.tests {
-            if let Err(e) = test_exists(t) {
+            if let Err(e) = test_exists(&root(), t) {
                 fail(e);
             }
         }

@@ -13,10 +13,10 @@
 //! stress concentrates at the small section's fillet instead). So the large section is
 //! effectively *shorter* than its length — equivalently the small section effectively longer —
 //! and the real shaft is *more flexible* than Σ T L/(G J): the classical "effective length"
-//! correction of stepped and crank shafts. Measured here: +1.2 % twist, i.e. the small section
-//! behaves ΔL = 1.6 mm ≈ 0.05 d longer (a sharp step, D/d = 1.33). Within 2 %, and the sign
-//! (FE twist ≥ beam twist) is checked. Beam theory is therefore a slight *over*-estimate of
-//! k_t for a stepped shaft, never an under-estimate.
+//! correction of stepped and crank shafts (a sharp step here, D/d = 1.33). Within 2 %, and the
+//! sign (FE twist ≥ beam twist) is checked. Beam theory is therefore a slight *over*-estimate of
+//! k_t for a stepped shaft, never an under-estimate. The measured excess and effective length
+//! are quoted in `docs/results/shaft_torsion.md`.
 mod common;
 use gearfe_components::shaft::beam::{end_to_end_torsion_compliance, polar_moment};
 use gearfe_components::shaft::torsion::{read_mesh, shaft_torsion};
@@ -77,11 +77,13 @@ fn stepped_shaft_twist_matches_sum_of_tl_over_gj() {
         err > -0.002,
         "a step cannot make the shaft stiffer than beam theory"
     );
+    gearfe_quoted::number("shaft_torsion", "stepped_twist_pct", 100.0 * err);
+    gearfe_quoted::number("shaft_torsion", "stepped_dl_per_d", dl / 0.03);
 }
 
 /// The rig's shafts: k_t between the gear seats at 17 load positions. The shafts are bodies of
 /// revolution, so the rotating mesh force cannot change the twist: the spread is the mesh's
-/// deviation from axisymmetry only (measured < 1e-4, tested < 1e-3). k_t against the
+/// deviation from axisymmetry only (tested < 1e-3). k_t against the
 /// seat-to-seat beam reference within 5 %: the steps (seat shoulders, 30→35→30→40 mm) add
 /// effective length (more flexible), the seats' own third-lengths are in the reference.
 #[test]
@@ -113,5 +115,25 @@ fn rig_shafts_torsional_stiffness_at_17_positions() {
             s.name,
             100.0 * e
         );
+        let [kt, spread, beam, fe_vs_beam] = match s.name.as_str() {
+            "shaft1" => [
+                "shaft1_kt",
+                "shaft1_spread",
+                "shaft1_beam",
+                "shaft1_fe_vs_beam_pct",
+            ],
+            "shaft2" => [
+                "shaft2_kt",
+                "shaft2_spread",
+                "shaft2_beam",
+                "shaft2_fe_vs_beam_pct",
+            ],
+            other => panic!("docs/results/shaft_torsion.md quotes no shaft `{other}`"),
+        };
+        let doc = "shaft_torsion";
+        gearfe_quoted::number(doc, kt, r.mean_n_m_per_rad);
+        gearfe_quoted::number(doc, spread, r.spread_rel);
+        gearfe_quoted::number(doc, beam, r.beam_n_m_per_rad);
+        gearfe_quoted::number(doc, fe_vs_beam, 100.0 * e);
     }
 }
