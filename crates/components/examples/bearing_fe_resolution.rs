@@ -1,13 +1,13 @@
 //! Contact-resolution study of one FE bearing: its meshes regenerated (by `bearing::geo` and
-//! gmsh) with the pipeline's `fe.h_contact_m` times each factor, into a scratch folder (never
+//! gmsh) with the components file's `fe.h_contact_m` times each factor, into a scratch folder (never
 //! `meshes/`), and the FE tangent along the operating load at the operating reaction and at every
 //! load of `fe.loads_n` compared with Palmgren / Harris and ISO/TS 16281 (straight rollers):
 //!
-//! `cargo run --release -p gearfe-components --example bearing_fe_resolution -- PIPELINE.toml NAME SCRATCH_DIR FACTOR...`
+//! `cargo run --release -p gearfe-components --example bearing_fe_resolution -- COMPONENTS_FILE.toml NAME SCRATCH_DIR FACTOR...`
 //!
 //! e.g. `... pipelines/components.toml 33208 /tmp/bearing_study 1 0.5 0.25`. Needs gmsh the
 //! first time (a mesh whose `.geo` is unchanged is reused). Optional `GRADING=g` replaces the
-//! pipeline's grading, `ALGORITHM=n` its gmsh `mesh_algorithm`. Prints one table row per level,
+//! components file's grading, `ALGORITHM=n` its gmsh `mesh_algorithm`. Prints one table row per level,
 //! phase and load (markdown), then, per level and phase, at the operating reaction and at the
 //! table's first load, every loaded roller's FE approach in parts against the 2-D line-contact
 //! law ([`gearfe_components::bearing::hertz::roller_stack`]) and Palmgren's two contacts.
@@ -31,7 +31,7 @@ fn along(k: [[f64; 2]; 2], e: [f64; 2]) -> f64 {
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     if a.len() < 5 {
-        eprintln!("usage: bearing_fe_resolution PIPELINE NAME SCRATCH_DIR FACTOR...");
+        eprintln!("usage: bearing_fe_resolution COMPONENTS_FILE NAME SCRATCH_DIR FACTOR...");
         std::process::exit(2);
     }
     let c0 = ComponentsFile::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {

@@ -1,6 +1,6 @@
-//! Writes the 2-D bearing `.geo` of one bearing of a components pipeline at both roller phases,
+//! Writes the 2-D bearing `.geo` of one bearing of a components file at both roller phases,
 //! with the meshing of its `fe` entry, next to its meshes:
-//! `cargo run -p gearfe-components --example write_bearing_geo -- PIPELINE.toml NAME`.
+//! `cargo run -p gearfe-components --example write_bearing_geo -- COMPONENTS_FILE.toml NAME`.
 //! (`gearfe stiffness` does the same and runs gmsh by itself when a `.geo` is stale.)
 
 use gearfe_components::bearing::fe::{mesh_paths, meshing};
@@ -11,7 +11,7 @@ use gearfe_components::components_file::ComponentsFile;
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     if a.len() != 3 {
-        eprintln!("usage: write_bearing_geo PIPELINE NAME");
+        eprintln!("usage: write_bearing_geo COMPONENTS_FILE NAME");
         std::process::exit(2);
     }
     let c = ComponentsFile::load(std::path::Path::new(&a[1])).unwrap_or_else(|e| {

@@ -1,5 +1,5 @@
-//! Writes the gmsh `.geo` of every shaft of a components pipeline into a folder:
-//! `cargo run -p gearfe-components --example write_shaft_geo -- PIPELINE.toml OUT_DIR`.
+//! Writes the gmsh `.geo` of every shaft of a components file into a folder:
+//! `cargo run -p gearfe-components --example write_shaft_geo -- COMPONENTS_FILE.toml OUT_DIR`.
 
 use gearfe_components::components_file::ComponentsFile;
 use gearfe_components::shaft::geo::shaft_geo;
@@ -7,7 +7,7 @@ use gearfe_components::shaft::geo::shaft_geo;
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.len() != 3 {
-        eprintln!("usage: write_shaft_geo PIPELINE.toml OUT_DIR");
+        eprintln!("usage: write_shaft_geo COMPONENTS_FILE.toml OUT_DIR");
         std::process::exit(2);
     }
     let c = match ComponentsFile::load(std::path::Path::new(&args[1])) {

@@ -78,9 +78,9 @@ pub struct Segment {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShaftSpec {
-    /// The name of the shaft in the LPM pipeline (`shafts[].name`).
+    /// The name of the shaft in the LPM file (`shafts[].name`).
     pub name: String,
-    /// The `.msh` file (relative to the pipeline file), generated from
+    /// The `.msh` file (relative to the components file), generated from
     /// [`crate::shaft::geo::shaft_geo`].
     pub mesh: String,
     /// Target element size of the mesh (m).
@@ -114,7 +114,7 @@ pub enum BearingKind {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BearingSpec {
-    /// Name in the LPM pipeline (`bearings[].name`).
+    /// Name in the LPM file (`bearings[].name`).
     pub name: String,
     pub kind: BearingKind,
     pub bore_m: f64,
@@ -157,7 +157,7 @@ pub struct BearingSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BearingFeSpec {
-    /// Path prefix of the meshes, relative to the pipeline file.
+    /// Path prefix of the meshes, relative to the components file.
     pub mesh: String,
     /// Element size away from the contacts (m).
     pub h_far_m: f64,
@@ -182,7 +182,7 @@ pub struct SupportSpec {
     pub shaft: String,
     /// Its gear seat the bearings support (a segment with role "gear").
     pub gear_seat: String,
-    /// Bearings of this type under that gear: must equal the LPM pipeline's `count`.
+    /// Bearings of this type under that gear: must equal the LPM file's `count`.
     pub bearings_per_gear: usize,
     /// Radial stiffness of one bearing's housing seat (N/m); rigid when absent.
     #[serde(default)]
@@ -220,7 +220,7 @@ impl ComponentsFile {
         Ok(c)
     }
 
-    /// Path of a file named relative to the pipeline file.
+    /// Path of a file named relative to the components file.
     pub fn path(&self, rel: &str) -> PathBuf {
         self.dir.join(rel)
     }

@@ -8,7 +8,7 @@
 //! - [`bearing`]: Hertz line contact (Johnson) and the Palmgren / Harris load distribution over
 //!   discrete rollers with clearance (secant and tangent radial stiffness).
 //! - [`output`]: the shaft and bearing entries of `stiffness.json` (schema_version 1).
-//! - [`run`]: one call running all of it for a pipeline (for the CLI).
+//! - [`run`]: one call running all of it for a components file (for the CLI).
 
 pub mod bearing;
 pub mod components_file;

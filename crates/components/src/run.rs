@@ -21,9 +21,9 @@ pub struct BearingRun {
     pub spec: BearingSpec,
     /// Palmgren / Harris, ISO/TS 16281 straight and profiled.
     pub analytical: Vec<ModelCurves>,
-    /// The FE model, when the pipeline gives one.
+    /// The FE model, when the components file gives one.
     pub fe: Option<FeBearing>,
-    /// `None` when the pipeline gives no `support` (the entry is then the bearing alone).
+    /// `None` when the components file gives no `support` (the entry is then the bearing alone).
     pub support: Option<Support>,
 }
 
@@ -56,7 +56,7 @@ impl BearingRun {
     }
 }
 
-/// Everything the components pipeline produces.
+/// Everything the components file produces.
 pub struct ComponentsRun {
     pub shafts: Vec<ShaftTorsion>,
     pub bending: Vec<ShaftBending>,

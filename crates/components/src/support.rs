@@ -3,7 +3,7 @@
 //! housing.
 //!
 //! The LPM (paper eqs 5–16) holds gear i to the ground by `n` bearing springs in parallel, each
-//! of stiffness k (`stiffness.json` `bearings.NAME.kx_n_per_m`, the count n in the LPM pipeline).
+//! of stiffness k (`stiffness.json` `bearings.NAME.kx_n_per_m`, the count n in the LPM file).
 //! The physical path from the gear's centre to the ground is
 //!
 //! gear seat → (shaft bending, k_s: FE, bearing seats rigid) → n bearings in parallel, each the
@@ -30,7 +30,7 @@ pub struct Support {
     pub series_per_bearing_n_per_m: [f64; 2],
     /// What the gear sees: n × the per-bearing value.
     pub series_gear_n_per_m: [f64; 2],
-    /// n, the bearings of this type under the gear (must equal the LPM pipeline's count).
+    /// n, the bearings of this type under the gear (must equal the LPM file's count).
     pub bearings_per_gear: usize,
     /// The bearing alone (tangent at the operating reaction).
     pub bearing_n_per_m: [f64; 2],

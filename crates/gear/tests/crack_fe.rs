@@ -60,7 +60,7 @@ fn runs() -> &'static (StageStiffness, Vec<CrackedMeshStiffness>) {
 }
 
 fn pem_input() -> SpurToothInput {
-    SpurToothInput::of_pipeline(pipeline(), "stage2", 0, Modulus::PlaneStrain).unwrap()
+    SpurToothInput::of_gear_file(pipeline(), "stage2", 0, Modulus::PlaneStrain).unwrap()
 }
 
 /// The committed cracked meshes are what the geometry says: both faces of a straight crack of

@@ -25,7 +25,7 @@ fn dir() -> PathBuf {
 }
 
 fn input(p: &GearFile) -> SpurToothInput {
-    SpurToothInput::of_pipeline(p, "stage2", 0, Modulus::PlaneStrain).unwrap()
+    SpurToothInput::of_gear_file(p, "stage2", 0, Modulus::PlaneStrain).unwrap()
 }
 
 /// FE and both PEMs on the healthy pinion z = 17.

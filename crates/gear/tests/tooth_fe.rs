@@ -49,7 +49,7 @@ fn ks(t: &ToothStiffness) -> Vec<f64> {
 #[test]
 fn single_tooth_deflection_matches_the_potential_energy_method() {
     let p = pipeline();
-    let input = SpurToothInput::of_pipeline(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
+    let input = SpurToothInput::of_gear_file(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
     let t = run("z17_whole_2d.msh");
     let mut worst: f64 = 0.0;
     for pos in &t.positions {

@@ -39,7 +39,7 @@ impl Window {
         }
     }
 
-    /// Name as written in the pipeline.
+    /// Name as written in the LPM file.
     pub fn name(self) -> &'static str {
         match self {
             Window::Rectangular => "rectangular",

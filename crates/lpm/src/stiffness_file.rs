@@ -8,7 +8,7 @@
 //! `cosⁿβ` (`helix_cos_power`), one `transverse_line_of_action` is used as it is.
 
 use crate::error::LpmError;
-use crate::lpm_file::LpmFile;
+use crate::lpm_file::{transverse_factor, LpmFile};
 pub use gearfe_stiffness::{CrackedMesh, Direction, MeshCurve, ToothPair, SCHEMA_VERSION};
 use std::collections::BTreeMap;
 
@@ -136,14 +136,14 @@ impl StiffnessFile {
         })
     }
 
-    /// Override the pipeline's stiffnesses by name. Returns the list of overridden names.
+    /// Override the LPM file's stiffnesses by name. Returns the list of overridden names.
     pub fn apply(&self, p: &mut LpmFile, file: &str) -> Result<Vec<String>, LpmError> {
         let mut done = Vec::new();
         for (n, m) in &self.gear_meshes {
             let spec = p.meshes.iter_mut().find(|x| &x.name == n).ok_or_else(|| {
                 bad(
                     file,
-                    format!("gear_meshes.{n}: no gear mesh of that name in the pipeline"),
+                    format!("gear_meshes.{n}: no gear mesh of that name in the LPM file"),
                 )
             })?;
             let c = m.contact_compliance_m_per_n.unwrap_or(0.0);
@@ -156,7 +156,7 @@ impl StiffnessFile {
             let spec = p.shafts.iter_mut().find(|x| &x.name == n).ok_or_else(|| {
                 bad(
                     file,
-                    format!("shafts.{n}: no shaft of that name in the pipeline"),
+                    format!("shafts.{n}: no shaft of that name in the LPM file"),
                 )
             })?;
             spec.k_n_m_per_rad = s.torsional_n_m_per_rad;
@@ -171,7 +171,7 @@ impl StiffnessFile {
                 .ok_or_else(|| {
                     bad(
                         file,
-                        format!("bearings.{n}: no bearing of that name in the pipeline"),
+                        format!("bearings.{n}: no bearing of that name in the LPM file"),
                     )
                 })?;
             spec.kx_n_per_m = b.kx_n_per_m;
@@ -185,21 +185,14 @@ impl StiffnessFile {
 
 /// A mesh stiffness `k` along `direction` expressed normal to the flank (the direction of the
 /// paper's Table 2 K_m), for a mesh of helix angle `helix_angle_deg` and the LPM's
-/// `helix_cos_power` n: `k / cosⁿβ` for a transverse value, `k` for a normal one. The inverse
-/// of the projection the LPM applies to a normal value.
+/// `helix_cos_power` n: the inverse of [`transverse_factor`], `k / cosⁿβ` for a transverse
+/// value, `k` for a normal one.
 pub fn normal_to_flank(
     k: f64,
     direction: Direction,
     helix_angle_deg: f64,
     helix_cos_power: u32,
 ) -> f64 {
-    match direction {
-        Direction::TransverseLineOfAction => {
-            k / helix_angle_deg
-                .to_radians()
-                .cos()
-                .powi(helix_cos_power as i32)
-        }
-        _ => k,
-    }
+    k * transverse_factor(direction, helix_angle_deg, helix_cos_power)
+        / transverse_factor(Direction::NormalToFlank, helix_angle_deg, helix_cos_power)
 }

@@ -30,7 +30,7 @@ pub struct Args {
     /// `convergence3d` (tooth stiffness of the 3-D model at the refinement levels `--levels`).
     #[arg(long, default_value = "block")]
     pub mode: String,
-    /// tooth3d, convergence3d: the gear pipeline whose 3-D mesh (`dim = 3`) is the model.
+    /// tooth3d, convergence3d: the gear file whose 3-D mesh (`dim = 3`) is the model.
     #[arg(long, default_value = "meshes/gears/rig_gears.toml")]
     pub gears: PathBuf,
     /// tooth3d, convergence3d: load positions along the path of contact (strips across the face).

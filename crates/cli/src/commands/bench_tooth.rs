@@ -1,4 +1,4 @@
-//! `gearfe bench --mode tooth3d|convergence3d`: the 3-D tet10 tooth model of the gear pipeline
+//! `gearfe bench --mode tooth3d|convergence3d`: the 3-D tet10 tooth model of the gear file
 //! (its `dim = 3` mesh, the stage-2 pinion's 3-tooth sector slice, bore fixed) with
 //! `--positions` load strips across the face width (issue 4's benchmark: 17, the paper's
 //! number), meshed by gmsh on demand into `OUT/tooth3d/` (git-ignored: 17 strips make a finer
@@ -12,7 +12,7 @@
 //! 1 step, and N `*STATIC` steps in one run (as the block benchmark of `bench.rs` does; the
 //! deck and the `.dat` reader are [`gearfe_fem::calculix`]).
 //!
-//! The mesh: the pipeline's `.geo` of that model with two gmsh options appended — straight-sided
+//! The mesh: the gear file's `.geo` of that model with two gmsh options appended — straight-sided
 //! tet10 (`Mesh.SecondOrderLinear = 1`, no high-order optimization). Curved tet10 (the writer's
 //! own, gmsh's high-order optimizer) are untangled at refine 1 and 1.4 but keep one inverted
 //! element at refine 2 (gmsh: "Optimization failed"), so the levels would not share an element
@@ -38,7 +38,7 @@ use gearfe_msh::Mesh;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// The 3-D model: the pipeline, the mesh entry (the pipeline's 3-D mesh with `positions`
+/// The 3-D model: the gear file, the mesh entry (the gear file's 3-D mesh with `positions`
 /// strips, its files in `dir`) and the mesh read.
 struct Tooth3d {
     p: GearFile,
@@ -49,7 +49,7 @@ struct Tooth3d {
     face_width_m: f64,
 }
 
-/// The pipeline's 3-D mesh with `--positions` strips at level `refine`, made with gmsh in `dir`
+/// The gear file's 3-D mesh with `--positions` strips at level `refine`, made with gmsh in `dir`
 /// unless one made from the same `.geo` is there.
 fn model(args: &Args, refine: f64, dir: &std::path::Path) -> Result<Tooth3d, String> {
     let p = GearFile::load(&args.gears).map_err(|e| e.to_string())?;
@@ -101,7 +101,7 @@ fn model(args: &Args, refine: f64, dir: &std::path::Path) -> Result<Tooth3d, Str
     })
 }
 
-/// Options appended to the pipeline's `.geo` (see the module doc).
+/// Options appended to the gear file's `.geo` (see the module doc).
 const STRAIGHT_TET10: &str =
     "\n// gearfe bench: straight-sided tet10\nMesh.HighOrderOptimize = 0;\nMesh.SecondOrderLinear = 1;\n";
 
@@ -141,12 +141,9 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
     let dir = args.out.join("tooth3d");
     let t = model(args, args.refine, &dir)?;
     let n = t.positions.len();
-    let fe =
-        t.p.fe
-            .as_ref()
-            .ok_or("the gear pipeline has no [fe] table")?;
+    let fe = t.p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let e = |e: FemError| format!("{}: {e}", t.file.display());
-    // One factorization, N solves: the bore fixed, the pipeline's force normal to the flank on
+    // One factorization, N solves: the bore fixed, the gear file's force normal to the flank on
     // each strip.
     let solved = solve_positions(
         &t.mesh,
@@ -269,10 +266,7 @@ pub fn run_convergence(args: &Args) -> Result<(), String> {
     let mut rows: Vec<(f64, usize, ToothStiffness)> = Vec::new();
     for &r in &args.levels {
         let t = model(args, r, &dir)?;
-        let fe =
-            t.p.fe
-                .as_ref()
-                .ok_or("the gear pipeline has no [fe] table")?;
+        let fe = t.p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
         let stage = t.p.stage(&t.m.stage).map_err(|e| e.to_string())?;
         let spec = SectionSpec {
             band_m: fe.section_band_m,

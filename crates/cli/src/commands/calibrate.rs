@@ -1,5 +1,5 @@
-//! `gearfe calibrate PIPELINE.toml --reference NAME --params a,b,c`: model updating of chosen
-//! stiffnesses to a reference frequency list of the pipeline (Levenberg–Marquardt, crate
+//! `gearfe calibrate LPM_FILE.toml --reference NAME --params a,b,c`: model updating of chosen
+//! stiffnesses to a reference frequency list of the LPM file (Levenberg–Marquardt, crate
 //! `gearfe-lpm`). Prints the fitted values, residuals and uncertainties; `--out` writes JSON.
 
 use gearfe_lpm::calibrate::{calibrate, Pairing};
@@ -10,7 +10,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct Args {
     /// LpmFile TOML with a `[references.NAME]` frequency list.
-    pub pipeline: PathBuf,
+    pub lpm_file: PathBuf,
     /// Name of the reference list to fit (e.g. `tested`).
     #[arg(long)]
     pub reference: String,
@@ -32,7 +32,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let mut p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
+    let mut p = LpmFile::load(&args.lpm_file).map_err(|e| e.to_string())?;
     if let Some(s) = &args.stiffness {
         let f = StiffnessFile::load(s).map_err(|e| e.to_string())?;
         f.apply(&mut p, &s.display().to_string())
@@ -41,7 +41,7 @@ pub fn run(args: Args) -> Result<(), String> {
     let reference = p.references.get(&args.reference).ok_or_else(|| {
         format!(
             "{}: no [references.{}] (have: {})",
-            args.pipeline.display(),
+            args.lpm_file.display(),
             args.reference,
             p.references.keys().cloned().collect::<Vec<_>>().join(", ")
         )

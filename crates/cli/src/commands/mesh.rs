@@ -1,5 +1,5 @@
-//! `gearfe mesh [PIPELINE.toml] [--out DIR] [--geo-only]`: writes the gmsh `.geo` source of
-//! every mesh the gear pipeline lists (the project is the author of the geometry: the profile is
+//! `gearfe mesh [GEAR_FILE.toml] [--out DIR] [--geo-only]`: writes the gmsh `.geo` source of
+//! every mesh the gear file lists (the project is the author of the geometry: the profile is
 //! the rack cutter's envelope) and, unless `--geo-only`, meshes them with gmsh. Without gmsh the
 //! `.geo` files are still written and the message says how to install it.
 
@@ -8,10 +8,10 @@ use std::path::PathBuf;
 /// Arguments of `gearfe mesh`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The gear pipeline file.
+    /// The gear file.
     #[arg(default_value = "meshes/gears/rig_gears.toml")]
-    pub pipeline: PathBuf,
-    /// Output folder (default: the pipeline's folder, i.e. regenerate the committed meshes).
+    pub gear_file: PathBuf,
+    /// Output folder (default: the gear file's folder, i.e. regenerate the committed meshes).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Write the `.geo` sources only, without running gmsh.
@@ -22,7 +22,7 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> Result<(), String> {
     let out = args.out.clone().unwrap_or_else(|| {
-        args.pipeline
+        args.gear_file
             .parent()
             .map(|p| p.to_path_buf())
             .unwrap_or_default()
@@ -35,7 +35,7 @@ pub fn run(args: Args) -> Result<(), String> {
             out.display()
         );
     }
-    let files = gearfe_gear::geometry::generate(&args.pipeline, &out, run_gmsh)
+    let files = gearfe_gear::geometry::generate(&args.gear_file, &out, run_gmsh)
         .map_err(|e| e.to_string())?;
     for f in &files {
         eprintln!("wrote {}", f.display());

@@ -1,4 +1,4 @@
-//! `gearfe modal PIPELINE.toml [--stiffness stiffness.json] --out DIR`: modes, energy shares,
+//! `gearfe modal LPM_FILE.toml [--stiffness stiffness.json] --out DIR`: modes, energy shares,
 //! names, sensitivities and the interference diagram of a lumped-parameter model (crate
 //! `gearfe-lpm`). Writes `DIR/modes.json`, `DIR/modes.csv` and SVG plots.
 
@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 #[derive(clap::Args)]
 pub struct Args {
     /// LpmFile TOML describing gears, meshes, shafts and bearings.
-    pub pipeline: PathBuf,
-    /// stiffness.json (schema_version 1) whose values override the pipeline's by name.
+    pub lpm_file: PathBuf,
+    /// stiffness.json (schema_version 1) whose values override the LPM file's by name.
     #[arg(long)]
     pub stiffness: Option<PathBuf>,
     /// Output directory (created if missing).
@@ -23,7 +23,7 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Modes of pipeline `p` with its Campbell spec, written into `dir` (`modes.json`, `modes.csv`,
+/// Modes of the LPM file `p` with its Campbell spec, written into `dir` (`modes.json`, `modes.csv`,
 /// SVG plots). Returns the report, the modes and the number of plots.
 pub fn solve_and_write(p: &LpmFile, dir: &Path) -> Result<(ModalReport, Modes, usize), String> {
     let model = p.build().map_err(|e| e.to_string())?;
@@ -42,7 +42,7 @@ pub fn solve_and_write(p: &LpmFile, dir: &Path) -> Result<(ModalReport, Modes, u
 }
 
 pub fn run(args: Args) -> Result<(), String> {
-    let mut p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
+    let mut p = LpmFile::load(&args.lpm_file).map_err(|e| e.to_string())?;
     if let Some(s) = &args.stiffness {
         let file = StiffnessFile::load(s).map_err(|e| e.to_string())?;
         let names = file

@@ -1,4 +1,4 @@
-//! `gearfe spectrum [PIPELINE.toml] --stiffness stiffness.json --out DIR [--crack-depth-m D ...]`:
+//! `gearfe spectrum [LPM_FILE.toml] --stiffness stiffness.json --out DIR [--crack-depth-m D ...]`:
 //! the time response of the gear-train LPM with the time-varying mesh stiffness of
 //! `stiffness.json` (healthy and one cracked pinion tooth per depth), its spectra, condition
 //! indicators and the crack's effect on the eigenfrequencies (`gearfe_lpm::response`). Writes
@@ -18,9 +18,9 @@ use std::time::Instant;
 /// Arguments of `gearfe spectrum`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// LPM pipeline with a `[response]` table.
+    /// LPM file with a `[response]` table.
     #[arg(default_value = "pipelines/paper_table6.toml")]
-    pub pipeline: PathBuf,
+    pub lpm_file: PathBuf,
     /// stiffness.json (schema_version 1): overrides and the mesh stiffness curves (healthy and
     /// `cracked[]`). Without it every mesh is constant and the response stays static.
     #[arg(long)]
@@ -28,7 +28,7 @@ pub struct Args {
     /// Output directory (created if missing).
     #[arg(long, default_value = "results/spectrum")]
     pub out: PathBuf,
-    /// Crack depths (m), repeatable; default: the pipeline's `crack_depths_m`, else 0 and the
+    /// Crack depths (m), repeatable; default: the LPM file's `crack_depths_m`, else 0 and the
     /// depths of the stiffness file's `cracked[]`. Depths between two entries are interpolated
     /// (and say so); depths beyond the deepest are an error.
     #[arg(long = "crack-depth-m", num_args = 1..)]
@@ -50,7 +50,7 @@ pub struct Args {
 }
 
 fn load(args: &Args) -> Result<(LpmFile, Option<(StiffnessFile, String)>), String> {
-    let p = LpmFile::load(&args.pipeline).map_err(|e| e.to_string())?;
+    let p = LpmFile::load(&args.lpm_file).map_err(|e| e.to_string())?;
     let sf = match &args.stiffness {
         Some(path) => {
             let f = StiffnessFile::load(path).map_err(|e| e.to_string())?;
@@ -196,7 +196,7 @@ fn bench(
     let steps = (seconds / h).round().max(1.0) as usize;
     println!(
         "{}: {} DOF, {} meshes, case {} , h = {:.4e} s ({} steps/rev, {:.1} steps per period of f_max = {:.1} Hz), {} steps = {:.3} simulated s",
-        rig.pipeline.options.name,
+        rig.lpm_file.options.name,
         sys.n,
         sys.meshes.len(),
         case_name(deepest),

@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 /// Arguments of `gearfe stiffness`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The gear pipeline file (gear data, assumptions, meshes, `[fe]`).
+    /// The gear file (gear data, assumptions, meshes, `[fe]`).
     #[arg(long, default_value = "meshes/gears/rig_gears.toml")]
     pub gears: PathBuf,
     /// The stage to compute (its name is the key in stiffness.json), or `all`.
@@ -39,12 +39,12 @@ pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "results/stiffness")]
     pub out: PathBuf,
-    /// The shafts and bearings pipeline: their FE torsional stiffness and bearing stiffness are
+    /// The components file (shafts and bearings): their FE torsional stiffness and bearing stiffness are
     /// added to the same stiffness.json (`--components none` to skip them).
     #[arg(long, default_value = "pipelines/components.toml")]
     pub components: PathBuf,
     /// Mesh level of the gear models: coarse, default or fine (`refine` 2, 1, 0.5 in the gear
-    /// pipeline).
+    /// components file).
     #[arg(long, default_value = "default", value_parser = ["coarse", "default", "fine"])]
     pub level: String,
     /// Which bearings get their 2-D FE contact model (the `fe` line of the components file):

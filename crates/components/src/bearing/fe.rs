@@ -19,7 +19,7 @@
 //! ([`super::hertz::roller_stack`], `tests/bearing_fe.rs`).
 //!
 //! The meshes are committed; each `.msh` is only used when the `.geo` beside it equals what
-//! [`super::geo::bearing_geo`] writes for the pipeline now, else it is regenerated with gmsh
+//! [`super::geo::bearing_geo`] writes for the components file now, else it is regenerated with gmsh
 //! (or the run stops, saying how to fix it).
 
 use super::distribution::VecPoint;
@@ -114,7 +114,7 @@ pub fn mesh_paths(c: &ComponentsFile, b: &BearingSpec, phase: &str) -> Option<(P
     })
 }
 
-/// Makes sure the mesh of a phase is what the pipeline describes (see the module doc).
+/// Makes sure the mesh of a phase is what the components file describes (see the module doc).
 fn fresh_mesh(msh: &Path, geo: &Path, text: &str) -> Result<(), ComponentsError> {
     let same = std::fs::read_to_string(geo).is_ok_and(|t| t == text);
     if same && msh.is_file() {
@@ -164,7 +164,7 @@ fn half_width(b: &BearingSpec, e: f64, nu: f64, f: f64) -> (f64, f64) {
     lc.map_or((0.0, sec.roller), |l| (l.half_width_m, l.radius_m))
 }
 
-/// Runs the FE model of `b` (both phases) if the pipeline gives one.
+/// Runs the FE model of `b` (both phases) if the components file gives one.
 pub fn fe_bearing(
     c: &ComponentsFile,
     b: &BearingSpec,

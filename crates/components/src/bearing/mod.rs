@@ -303,7 +303,7 @@ pub fn analytical_models_at(
     ])
 }
 
-/// [`analytical_models_at`] over the pipeline's `load_range_n`.
+/// [`analytical_models_at`] over the components file's `load_range_n`.
 pub fn analytical_models(b: &BearingSpec) -> Result<Vec<ModelCurves>, ComponentsError> {
     analytical_models_at(b, &b.load_range_n)
 }

@@ -4,7 +4,7 @@
 //! against them. The models themselves ([`pem`], [`fillet`], [`hertz`], [`iso6336`], [`mesh`],
 //! [`crack`], [`crack_lefm`], [`crack_field`], [`weight_function`]) take plain numbers (module,
 //! teeth, pressure angle, profile shift, radii, face width, E, ν) and do not use
-//! `crate::geometry`. Three entry points do read it: [`tooth::SpurToothInput::of_pipeline`] and
+//! `crate::geometry`. Three entry points do read it: [`tooth::SpurToothInput::of_gear_file`] and
 //! [`stage_comparison::analytic_stages`] take their numbers from the gear file (`geometry::config::GearFile`),
 //! and [`profile_pem::TabulatedTooth::from_profile`] tabulates the generated tooth profile
 //! (`geometry::profile`), the one model that is not on the classical involute. SI units throughout (m, N, N/m, Pa);

@@ -1,12 +1,12 @@
-//! The paper's two stages side by side: PEM mean mesh stiffness, ISO 6336-1 c_γα·b and the
-//! paper's Tables 2–3 (in the test: the report of `gearfe run` takes the paper's values from the
-//! LPM file).
+//! The gear file's stages side by side: PEM mean mesh stiffness, ISO 6336-1 c_γα·b and, for the
+//! paper's two stages, its Tables 2–3 (in the test: the report of `gearfe run` takes the paper's
+//! values from the LPM file).
 //!
 //! Data (paper Table 1; NOTES.md): stage 2 spur z 17/18, m 5 mm; stage 1 helical z 34/36,
 //! m_n 2.5 mm, β 12°; α_n 20°; operating centre distance 91.5 mm for both (the FZG rig). The
 //! profile shift sum follows from inv α_wt = inv α_t + 2 tan α_n (x1 + x2)/(z1 + z2)
-//! ([`super::iso6336::profile_shift_sum`]) and is split as the gear pipeline says. Every
-//! assumption (face width, bore, rack, split, E, ν) comes from the gear pipeline file
+//! ([`super::iso6336::profile_shift_sum`]) and is split as the gear file says. Every
+//! assumption (face width, bore, rack, split, E, ν) comes from the gear file
 //! (`meshes/gears/rig_gears.toml`), the same one the FE meshes are made from, and so do the
 //! pressure angle and the rack; solid blanks, tips shortened as the geometry does. The pinion
 //! torque is the caller's (the rig file's operating torque): the paper's 1 N·m gives
@@ -18,11 +18,11 @@ use super::mesh::{helical_mesh_stiffness_cycle, mesh_stiffness_cycle, MeshCycle}
 use super::tooth::{Modulus, SpurToothInput};
 use super::Result;
 
-/// One stage of the rig.
+/// One stage of the gear file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalyticStage {
-    /// "stage 1 (helical)" or "stage 2 (spur)".
-    pub name: &'static str,
+    /// The stage's name in the gear file (`stage1`).
+    pub name: String,
     /// Teeth.
     pub teeth: (u32, u32),
     /// Normal module (m).
@@ -31,7 +31,7 @@ pub struct AnalyticStage {
     pub helix_angle_rad: f64,
     /// Normal pressure angle (rad), of the gears and of the generating rack.
     pub normal_pressure_angle_rad: f64,
-    /// Dedendum coefficient of the basic rack h_fP* (the pipeline's `[rack]`).
+    /// Dedendum coefficient of the basic rack h_fP* (the gear file's `[rack]`).
     pub rack_dedendum: f64,
     /// Operating centre distance (m).
     pub centre_distance_m: f64,
@@ -39,7 +39,7 @@ pub struct AnalyticStage {
     pub face_width_m: f64,
     /// Bore radius of the pinion (m), for the PEM's body term.
     pub bore_radius_m: f64,
-    /// Profile shifts of pinion and wheel (from the pipeline's split).
+    /// Profile shifts of pinion and wheel (from the gear file's split).
     pub profile_shift: (f64, f64),
     /// Young's modulus (Pa) and Poisson's ratio.
     pub material: (f64, f64),
@@ -47,24 +47,18 @@ pub struct AnalyticStage {
     pub tip_radius_m: (f64, f64),
 }
 
-/// The two stages of the gear pipeline file (`stage1`, `stage2`).
+/// Every stage of the gear file, in its order.
 pub fn analytic_stages(p: &crate::geometry::config::GearFile) -> Result<Vec<AnalyticStage>> {
     let fe =
         p.fe.as_ref()
-            .ok_or_else(|| super::AnalyticError("the gear pipeline has no [fe] table".into()))?;
+            .ok_or_else(|| super::AnalyticError("the gear file has no [fe] table".into()))?;
     let mut out = Vec::new();
-    for (key, name) in [
-        ("stage1", "stage 1 (helical)"),
-        ("stage2", "stage 2 (spur)"),
-    ] {
-        let st = p
-            .stage(key)
-            .map_err(|e| super::AnalyticError(e.to_string()))?;
+    for st in &p.stage {
         let pair = p
             .pair(st)
             .map_err(|e| super::AnalyticError(e.to_string()))?;
         out.push(AnalyticStage {
-            name,
+            name: st.name.clone(),
             teeth: (st.teeth[0], st.teeth[1]),
             normal_module_m: st.normal_module_m,
             helix_angle_rad: st.helix_angle_deg.to_radians(),
@@ -182,7 +176,7 @@ pub fn stage_comparison(s: &AnalyticStage, pinion_torque_n_m: f64) -> Result<Sta
     })
 }
 
-/// Markdown table of both stages (N/m unless stated).
+/// Markdown table of the stages (N/m unless stated).
 pub fn comparison_markdown(rows: &[StageComparison]) -> String {
     let mut s = String::from(
         "| stage | x1 = x2 | ε_α | ε_β | PEM mean, plane stress | PEM mean, plane strain | \

@@ -76,10 +76,10 @@ pub struct SpurToothInput {
 }
 
 impl SpurToothInput {
-    /// Gear `gear` (0 pinion, 1 wheel) of a spur stage of the gear pipeline, as its FE models
+    /// Gear `gear` (0 pinion, 1 wheel) of a spur stage of the gear file, as its FE models
     /// have it: module, teeth, pressure angle, the derived profile shift and tip radius, the
     /// rack, face width, bore and the `[fe]` material, with the `modulus` asked for.
-    pub fn of_pipeline(
+    pub fn of_gear_file(
         p: &crate::geometry::config::GearFile,
         stage: &str,
         gear: usize,
@@ -100,7 +100,7 @@ impl SpurToothInput {
             .ok_or_else(|| err(format!("gear {gear}: a stage has gears 0 and 1")))?;
         let fe =
             p.fe.as_ref()
-                .ok_or_else(|| err("the gear pipeline has no [fe] table (material)".into()))?;
+                .ok_or_else(|| err("the gear file has no [fe] table (material)".into()))?;
         Ok(Self {
             module_m: st.normal_module_m,
             teeth: st.teeth[gear],
@@ -302,20 +302,20 @@ fn involute_y(rb: f64, alpha2: f64, a: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// The rig's stage-2 pinion from its pipeline; a helical stage and a third gear are errors.
+    /// The rig's stage-2 pinion from its gear file; a helical stage and a third gear are errors.
     #[test]
-    fn of_pipeline_reads_the_rig_and_refuses_what_it_cannot_give() {
+    fn of_gear_file_reads_the_rig_and_refuses_what_it_cannot_give() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("../../meshes/gears/rig_gears.toml");
         let p = crate::geometry::config::GearFile::load(&path).unwrap();
-        let t = SpurToothInput::of_pipeline(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
+        let t = SpurToothInput::of_gear_file(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
         assert_eq!((t.teeth, t.module_m), (17, 0.005));
         assert!(t.profile_shift > 0.0 && t.tip_radius_m.is_some());
-        let w = SpurToothInput::of_pipeline(&p, "stage2", 1, Modulus::PlaneStress).unwrap();
+        let w = SpurToothInput::of_gear_file(&p, "stage2", 1, Modulus::PlaneStress).unwrap();
         assert_eq!(w.teeth, 18);
-        let e = SpurToothInput::of_pipeline(&p, "stage1", 0, Modulus::PlaneStrain).unwrap_err();
+        let e = SpurToothInput::of_gear_file(&p, "stage1", 0, Modulus::PlaneStrain).unwrap_err();
         assert!(e.0.contains("helical"), "{e:?}");
-        let e = SpurToothInput::of_pipeline(&p, "stage2", 2, Modulus::PlaneStrain).unwrap_err();
+        let e = SpurToothInput::of_gear_file(&p, "stage2", 2, Modulus::PlaneStrain).unwrap_err();
         assert!(e.0.contains("gear 2"), "{e:?}");
     }
 

@@ -1,4 +1,4 @@
-//! The `[fe]` table of the gear pipeline file: material and the settings of the tooth
+//! The `[fe]` table of the gear file: material and the settings of the tooth
 //! stiffness runs (every physical number in the file, none in code).
 
 use gearfe_fem::{Analysis, Material};

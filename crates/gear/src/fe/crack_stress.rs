@@ -129,15 +129,15 @@ pub fn crack_line_stress(
     })
 }
 
-/// [`crack_line_stress`] of the cracked mesh `m` of the pipeline, given its closed (uncracked)
-/// mesh `closed`: the pipeline's `[fe]`, load positions and crack line (mouth, direction, depth).
+/// [`crack_line_stress`] of the cracked mesh `m` of the gear file, given its closed (uncracked)
+/// mesh `closed`: the gear file's `[fe]`, load positions and crack line (mouth, direction, depth).
 pub fn closed_crack_line_stress(
     p: &GearFile,
     m: &MeshConfig,
     closed: &Mesh,
     samples: usize,
 ) -> Result<CrackLineStress, String> {
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let q = m
         .crack_depth_m
         .ok_or_else(|| format!("{} has no crack_depth_m", m.msh))?;
@@ -146,7 +146,7 @@ pub fn closed_crack_line_stress(
     let c = p
         .crack_of(m, &profile)
         .map_err(|e| e.to_string())?
-        .ok_or_else(|| format!("{}: the pipeline has no [crack]", m.msh))?;
+        .ok_or_else(|| format!("{}: the gear file has no [crack]", m.msh))?;
     let stage = p.stage(&m.stage).map_err(|e| e.to_string())?;
     let line = CrackLine {
         mouth: c.mouth,

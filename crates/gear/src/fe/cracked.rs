@@ -198,7 +198,7 @@ fn pair_geometry(p: &GearFile, stage: &str) -> Result<(PairGeometry, f64), Strin
             "{stage} is helical: the cracked tooth is a 2-D spur model only"
         ));
     }
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let pair = p.pair(st).map_err(|e| e.to_string())?;
     let kh = crate::analytic::hertz::hertz_stiffness(
         fe.youngs_modulus,
@@ -259,7 +259,7 @@ pub fn cracked_stage(
     refine: f64,
     healthy: &[ToothStiffness; 2],
 ) -> Result<Vec<CrackedMeshStiffness>, String> {
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let spec = p.crack.as_ref();
     let meshes = crack_meshes_for_level(p, stage, 0, refine);
     if meshes.is_empty() {

@@ -118,7 +118,7 @@ fn helical_normal(
 }
 
 /// Runs the helical 3-D tooth of mesh `m` (a 3-D sector of a helical gear, read as `mesh`) with
-/// the pipeline's `[fe]` (material, force, section band; the stage's section exclusion), the
+/// the gear file's `[fe]` (material, force, section band; the stage's section exclusion), the
 /// line loaded along `load`, on the whole strips (`load_k_s{j}`) or on their middle halves
 /// (`half_strips`: `half_load_k_s{j}`, the same positions at half the width on the same mesh).
 pub fn helical_tooth_3d(
@@ -128,7 +128,7 @@ pub fn helical_tooth_3d(
     load: LineLoad,
     half_strips: bool,
 ) -> Result<HelicalTooth3d, String> {
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let stage = p.stage(&m.stage).map_err(|e| e.to_string())?;
     if m.dim != 3 {
         return Err(format!("{}: dim = {}, expected a 3-D mesh", m.msh, m.dim));

@@ -1,4 +1,4 @@
-//! FE tooth stiffness of a gear of the pipeline file on its committed mesh: the load positions
+//! FE tooth stiffness of a gear of the gear file on its committed mesh: the load positions
 //! (strips `load_k` of the drive flank of tooth 0, from the pair's path of contact), the tooth
 //! frame (tooth 0 along +y, drive flank on +x, tooth T turned T·2π/z counter-clockwise), and
 //! the run with one factorization.
@@ -8,7 +8,7 @@ use crate::geometry::config::{GearFile, MeshConfig};
 use crate::geometry::profile::ToothProfile;
 use gearfe_msh::Mesh;
 
-/// Load positions and tooth frame of mesh `m` of the pipeline.
+/// Load positions and tooth frame of mesh `m` of the gear file.
 pub fn load_positions(
     p: &GearFile,
     m: &MeshConfig,
@@ -52,7 +52,7 @@ pub fn load_positions(
     Ok((out, frame, width))
 }
 
-/// Runs the tooth stiffness of mesh `m` (already read as `mesh`) with the pipeline's `[fe]`.
+/// Runs the tooth stiffness of mesh `m` (already read as `mesh`) with the gear file's `[fe]`.
 pub fn tooth_of_mesh(p: &GearFile, m: &MeshConfig, mesh: &Mesh) -> Result<ToothStiffness, String> {
     tooth_of_mesh_with(p, m, mesh, false)
 }
@@ -65,7 +65,7 @@ pub fn tooth_of_mesh_with(
     mesh: &Mesh,
     half_strips: bool,
 ) -> Result<ToothStiffness, String> {
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let stage = p.stage(&m.stage).map_err(|e| e.to_string())?;
     let (mut positions, frame, _width) = load_positions(p, m)?;
     if half_strips {

@@ -178,7 +178,7 @@ pub fn model_mesh<'a>(
 }
 
 /// Runs both gears of a spur stage and the mesh cycle on the default meshes (`refine = 1`).
-/// `dir` is the folder of the pipeline file (mesh paths are relative to it).
+/// `dir` is the folder of the gear file (mesh paths are relative to it).
 pub fn stage_stiffness(p: &GearFile, dir: &Path, stage: &str) -> Result<StageStiffness, String> {
     stage_stiffness_at(p, dir, stage, 1.0)
 }
@@ -191,7 +191,7 @@ pub fn stage_stiffness_at(
     refine: f64,
 ) -> Result<StageStiffness, String> {
     let st = p.stage(stage).map_err(|e| e.to_string())?;
-    let fe = p.fe.as_ref().ok_or("the gear pipeline has no [fe] table")?;
+    let fe = p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let pair = p.pair(st).map_err(|e| e.to_string())?;
     let mut teeth = Vec::new();
     let mut names = Vec::new();

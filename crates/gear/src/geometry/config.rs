@@ -1,4 +1,4 @@
-//! The gear pipeline file (`meshes/gears/rig_gears.toml`): the rig's gear data, the assumptions
+//! The gear file (`meshes/gears/rig_gears.toml`): the rig's gear data, the assumptions
 //! the paper leaves out, and the list of meshes to generate. Physical numbers live there, not in
 //! code; [`generate`] writes every `.geo` and (when gmsh is installed) every `.msh` it lists.
 //!

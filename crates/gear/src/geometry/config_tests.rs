@@ -1,4 +1,4 @@
-//! The committed pipeline file, the generator, and the committed meshes (read with gearfe-msh;
+//! The committed gear file, the generator, and the committed meshes (read with gearfe-msh;
 //! gmsh is needed only by the ignored regeneration test).
 
 use super::*;
@@ -11,7 +11,7 @@ pub(crate) fn gears_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
 }
 
-fn pipeline() -> GearFile {
+fn rig_gears() -> GearFile {
     GearFile::load(&gears_dir().join("rig_gears.toml")).unwrap()
 }
 
@@ -75,7 +75,7 @@ fn physical(text: &str, name: &str) -> Option<Vec<String>> {
 
 #[test]
 fn committed_geo_files_match_the_generator() {
-    let p = pipeline();
+    let p = rig_gears();
     for m in &p.mesh {
         let text = p.geo(m).unwrap();
         let path = gears_dir().join(format!("{}.geo", m.geo));
@@ -90,7 +90,7 @@ fn committed_geo_files_match_the_generator() {
 
 #[test]
 fn geo_has_every_group_and_the_strips_where_the_geometry_says() {
-    let p = pipeline();
+    let p = rig_gears();
     let m = p
         .mesh
         .iter()
@@ -181,7 +181,7 @@ fn group_nodes(mesh: &gearfe_msh::Mesh, name: &str) -> Vec<usize> {
 
 #[test]
 fn committed_2d_meshes_have_strips_at_the_radii_and_nodes_on_the_profile() {
-    let p = pipeline();
+    let p = rig_gears();
     let mut counts = Vec::new();
     for name in [
         "z17_sector3_2d_coarse.msh",
@@ -258,7 +258,7 @@ fn committed_2d_meshes_have_strips_at_the_radii_and_nodes_on_the_profile() {
 }
 
 #[test]
-fn pipeline_errors_name_the_field() {
+fn gear_file_errors_name_the_field() {
     let text = std::fs::read_to_string(gears_dir().join("rig_gears.toml")).unwrap();
     let bad = text.replacen("normal_module_m", "normal_modul_m", 1);
     let e = GearFile::from_toml(&bad, "rig.toml")
@@ -268,7 +268,7 @@ fn pipeline_errors_name_the_field() {
         e.contains("rig.toml") && e.contains("normal_modul_m"),
         "{e}"
     );
-    let p = pipeline();
+    let p = rig_gears();
     let e = p.stage("stage9").unwrap_err().to_string();
     assert!(e.contains("stage9") && e.contains("stage1"), "{e}");
     let mut m = p.mesh[0].clone();
@@ -282,7 +282,7 @@ fn pipeline_errors_name_the_field() {
 
 #[test]
 fn committed_3d_spur_sector_has_strips_across_the_face_width() {
-    let p = pipeline();
+    let p = rig_gears();
     let m = p
         .mesh
         .iter()
@@ -336,7 +336,7 @@ fn committed_3d_spur_sector_has_strips_across_the_face_width() {
 
 #[test]
 fn helical_3d_geo_has_per_slice_strips_and_the_lead() {
-    let p = pipeline();
+    let p = rig_gears();
     let mut m = p
         .mesh
         .iter()

@@ -30,7 +30,7 @@ use super::profile::{polar_angle, ToothProfile};
 use serde::Deserialize;
 use std::f64::consts::FRAC_PI_2;
 
-/// The `[crack]` table of the gear pipeline file: what every crack of the file looks like (the
+/// The `[crack]` table of the gear file: what every crack of the file looks like (the
 /// depth is per mesh).
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]

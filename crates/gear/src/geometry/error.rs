@@ -19,7 +19,7 @@ pub enum GeometryError {
     /// The inputs are each valid but together give no usable geometry.
     #[error("{0}")]
     Infeasible(String),
-    /// A pipeline (TOML) file that cannot be read or parsed.
+    /// A part file (TOML) that cannot be read or parsed.
     #[error("{path}: {reason}")]
     LpmFile {
         /// File path.

@@ -1,6 +1,6 @@
-//! Is a mesh still made from the geometry the gear pipeline describes now?
+//! Is a mesh still made from the geometry the gear file describes now?
 //!
-//! The `.geo` source is a pure function of the pipeline ([`GearFile::geo`]), and every `.msh`
+//! The `.geo` source is a pure function of the gear file ([`GearFile::geo`]), and every `.msh`
 //! is meshed from the `.geo` beside it. So a mesh is *fresh* when its `.msh` exists and the
 //! `.geo` on disk equals what the code writes now; otherwise the geometry (or the code that
 //! writes it) changed since the mesh was made, and using the mesh would give a silently wrong
@@ -13,7 +13,7 @@ use crate::fe::cracked::crack_meshes_for_level;
 use crate::fe::stage::model_mesh;
 use std::path::Path;
 
-/// State of one mesh of the pipeline.
+/// State of one mesh of the gear file.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum MeshState {
     /// The `.msh` exists and its `.geo` equals the generator's output.
@@ -63,7 +63,7 @@ pub fn ensure_mesh(
     let why = match state {
         MeshState::Missing => format!("{} does not exist", msh.display()),
         _ => format!(
-            "{} is stale: the geometry of the gear pipeline changed since it was made ({}.geo differs from what the pipeline gives now)",
+            "{} is stale: the geometry of the gear file changed since it was made ({}.geo differs from what the gear file gives now)",
             msh.display(),
             m.geo
         ),
@@ -73,7 +73,7 @@ pub fn ensure_mesh(
     std::fs::write(&geo, text).map_err(|e| format!("{}: {e}", geo.display()))?;
     let fix = match state {
         MeshState::Missing => "install gmsh with `apt-get install gmsh` and run again, or make the meshes where gmsh is installed with `gearfe mesh GEAR_FILE` and copy them beside the gear file",
-        _ => "install gmsh with `apt-get install gmsh`, or revert the gear pipeline to the committed geometry",
+        _ => "install gmsh with `apt-get install gmsh`, or revert the gear file to the committed geometry",
     };
     mesh_with_gmsh(gmsh, &geo, &msh, m)
         .map_err(|e| format!("{why}, and it could not be made: {e}\n({fix})"))?;

@@ -11,8 +11,8 @@
 //! - [`crack`]: a tooth-root crack as an option of the 2-D geometry;
 //! - [`pair`]: a pair at its operating centre distance (shift, tips, path of contact, ε);
 //!
-//! - [`freshness`]: is a committed mesh still made from the pipeline's geometry (else regenerate);
-//! - [`config`]: the pipeline file `meshes/gears/rig_gears.toml` and the mesh generator.
+//! - [`freshness`]: is a committed mesh still made from the gear file's geometry (else regenerate);
+//! - [`config`]: the gear file `meshes/gears/rig_gears.toml` and the mesh generator.
 //!
 //! Units: SI (m, rad) throughout; names ending in `_deg` are degrees.
 

@@ -81,6 +81,14 @@ pub struct MeshSpec {
     line: usize,
 }
 
+impl MeshSpec {
+    /// The transverse pressure angle α_t: `tan α_t = tan α_n / cos β` (ISO 21771:2007 §4).
+    pub fn transverse_pressure_angle(&self) -> f64 {
+        let alpha_n = self.pressure_angle_deg.to_radians();
+        (alpha_n.tan() / self.helix_angle_deg.to_radians().cos()).atan()
+    }
+}
+
 /// A torsional shaft between two gears.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShaftSpec {
@@ -122,7 +130,7 @@ pub struct CampbellSpec {
     pub steps: usize,
 }
 
-/// A validated pipeline file.
+/// A validated LPM file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LpmFile {
     pub file: String,
@@ -185,17 +193,12 @@ impl LpmFile {
         let r = g.pitch_diameter_m / 2.0;
         match self.options.lever_radius {
             LeverRadius::Pitch => r,
-            LeverRadius::Base => {
-                let alpha_n = m.pressure_angle_deg.to_radians();
-                let beta = m.helix_angle_deg.to_radians();
-                let alpha_t = (alpha_n.tan() / beta.cos()).atan();
-                r * alpha_t.cos()
-            }
+            LeverRadius::Base => r * m.transverse_pressure_angle().cos(),
         }
     }
 
-    /// Build the assembled [`Model`]: each mesh's spring is `k = K_m cosⁿβ` along the transverse
-    /// line of action, n = `model.helix_cos_power` (Paper eqs 17–20).
+    /// Build the assembled [`Model`]: each mesh's spring acts along the transverse line of
+    /// action with the value its stiffness file gives times [`transverse_factor`].
     pub fn build(&self) -> Result<Model, LpmError> {
         let mut gears = Vec::new();
         for g in &self.gears {
@@ -216,22 +219,13 @@ impl LpmFile {
             let gamma = match (m.line_of_action_deg, self.options.lever_radius) {
                 (Some(g), _) => g.to_radians(),
                 (None, LeverRadius::Pitch) => m.pressure_angle_deg.to_radians(),
-                (None, LeverRadius::Base) => {
-                    let (an, b) = (
-                        m.pressure_angle_deg.to_radians(),
-                        m.helix_angle_deg.to_radians(),
-                    );
-                    (an.tan() / b.cos()).atan()
-                }
+                (None, LeverRadius::Base) => m.transverse_pressure_angle(),
             };
-            let factor = match m.k_direction {
-                gearfe_stiffness::Direction::NormalToFlank => m
-                    .helix_angle_deg
-                    .to_radians()
-                    .cos()
-                    .powi(self.options.helix_cos_power as i32),
-                _ => 1.0,
-            };
+            let factor = transverse_factor(
+                m.k_direction,
+                m.helix_angle_deg,
+                self.options.helix_cos_power,
+            );
             springs.push(Spring {
                 param: m.name.clone(),
                 value: m.k_n_per_m,
@@ -284,5 +278,23 @@ impl LpmFile {
         v.sort_unstable();
         v.dedup();
         v
+    }
+}
+
+/// The factor that puts a mesh stiffness along `direction` on the transverse line of action,
+/// where the LPM's mesh spring acts: `k = K_m cosⁿβ` for a value normal to the flank (the
+/// paper's K_m), n = `model.helix_cos_power` (Paper eqs 17–20; eqs 17–19 literally give n = 3,
+/// Table 6 needs n = 2), and 1 for a value already along the transverse line of action.
+pub fn transverse_factor(
+    direction: gearfe_stiffness::Direction,
+    helix_angle_deg: f64,
+    helix_cos_power: u32,
+) -> f64 {
+    match direction {
+        gearfe_stiffness::Direction::NormalToFlank => helix_angle_deg
+            .to_radians()
+            .cos()
+            .powi(helix_cos_power as i32),
+        _ => 1.0,
     }
 }

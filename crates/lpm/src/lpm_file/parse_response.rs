@@ -106,7 +106,7 @@ fn non_negative(cx: &Ctx, v: &Spanned<f64>, field: &str) -> Result<f64, LpmError
     }
 }
 
-/// Validate the raw table against the pipeline's gears, meshes and shafts.
+/// Validate the raw table against the LPM file's gears, meshes and shafts.
 pub(super) fn parse(
     cx: &Ctx,
     r: &RawResponse,

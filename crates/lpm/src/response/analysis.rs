@@ -97,7 +97,7 @@ pub fn noise(seed: u64, k: usize, len: usize) -> Vec<f64> {
 /// Labelled lines at input speed `speed_rpm` (module docs).
 pub fn lines(dm: &DynamicModel, speed_rpm: f64, band_hz: f64) -> Vec<Line> {
     let s = &dm.settings;
-    let p = &dm.pipeline;
+    let p = &dm.lpm_file;
     // Shaft group name of each gear.
     let mut group: Vec<String> = p.gears.iter().map(|g| g.name.clone()).collect();
     for sh in &p.shafts {

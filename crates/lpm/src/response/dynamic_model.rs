@@ -41,7 +41,7 @@ pub(super) struct MeshInfo {
 /// The time-domain model of one LPM file (module docs).
 #[derive(Debug, Clone)]
 pub struct DynamicModel {
-    pub pipeline: LpmFile,
+    pub lpm_file: LpmFile,
     pub settings: ResponseSettings,
     pub model: Model,
     /// Modes of the mean-stiffness model (damping, rigid modes, reporting).
@@ -198,7 +198,7 @@ fn choose_cracked(meshes: &[MeshInfo], want: Option<String>) -> Result<usize, Lp
     match want {
         Some(name) => meshes.iter().position(|m| m.name == name).ok_or_else(|| {
             LpmError::Numeric(format!(
-                "cracked mesh `{name}` is not a gear mesh of the pipeline"
+                "cracked mesh `{name}` is not a gear mesh of the LPM file"
             ))
         }),
         None => {
@@ -221,11 +221,11 @@ impl DynamicModel {
     /// Prepare an LPM file (stiffness overrides applied to a copy; applying them again is
     /// harmless) for the response. `cracked_mesh` overrides the settings' choice.
     pub fn new(
-        pipeline: &LpmFile,
+        lpm_file: &LpmFile,
         stiffness: Option<(&StiffnessFile, &str)>,
         cracked_mesh: Option<&str>,
     ) -> Result<DynamicModel, LpmError> {
-        let mut p = pipeline.clone();
+        let mut p = lpm_file.clone();
         let mut notes = Vec::new();
         if let Some((sf, name)) = stiffness {
             let names = sf.apply(&mut p, name)?;
@@ -238,7 +238,7 @@ impl DynamicModel {
             file: p.file.clone(),
             line: 1,
             field: "response".into(),
-            message: "the pipeline has no [response] table (input_gear, speed_rpm, torque_n_m, preload_shaft, damping; see crates/lpm/README.md)".into(),
+            message: "the LPM file has no [response] table (input_gear, speed_rpm, torque_n_m, preload_shaft, damping; see crates/lpm/README.md)".into(),
         })?;
         let model = p.build()?;
         let modes = solve_model(&model, p.options.zero_tol_rel)?;
@@ -281,7 +281,7 @@ impl DynamicModel {
             }
         }
         Ok(DynamicModel {
-            pipeline: p,
+            lpm_file: p,
             settings,
             model,
             modes,

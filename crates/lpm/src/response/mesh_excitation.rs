@@ -5,7 +5,7 @@
 //!   function of the pinion angle (period 360°, linear between samples, the last sample joined to
 //!   the first). The spring is `cosⁿβ · 1/(1/k(θ) + c)` with `c` the file's
 //!   `contact_compliance_m_per_n` — the same rule the modal analysis applies to the mean. A mesh
-//!   without a curve has the constant stiffness of the pipeline (after the file's override), and
+//!   without a curve has the constant stiffness of the LPM file (after the file's override), and
 //!   the output says so.
 //! - **Cracked curves**: `cracked[]` entries of the same mesh, one per crack depth, on the healthy
 //!   angles. A requested depth equal to an entry's (to 1e-12 m) uses it; a depth between two
@@ -315,13 +315,13 @@ pub struct MeshExcitation {
     pub ratio: f64,
     /// Pinion teeth.
     pub teeth: u32,
-    /// `cosⁿβ` of the pipeline.
+    /// `cosⁿβ` of the LPM file.
     pub factor: f64,
     /// Series contact compliance of the file (m/N), 0 if none.
     pub compliance: f64,
     /// Raw stiffness curve; `None` = constant `k_const`.
     pub k: Option<PeriodicCurve>,
-    /// Raw constant stiffness (the pipeline value after overrides, already including the
+    /// Raw constant stiffness (the LPM file's value after overrides, already including the
     /// compliance) when there is no curve.
     pub k_const: f64,
     pub windows: Option<ContactWindows>,

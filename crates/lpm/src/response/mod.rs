@@ -57,7 +57,7 @@ pub struct SweepRequest {
     /// The cracked mesh; `None`: `[response] cracked_mesh`, else the mesh whose stiffness entry
     /// has `cracked[]`.
     pub cracked_mesh: Option<String>,
-    /// Also run `[response.sweep]` (torque and speed) when the pipeline has it.
+    /// Also run `[response.sweep]` (torque and speed) when the LPM file has it.
     pub operating_sweep: bool,
 }
 
@@ -66,14 +66,14 @@ pub struct SweepRequest {
 /// the operating-condition sweep.
 ///
 /// `stiffness`: the parsed `stiffness.json` and its name for messages; its overrides are applied
-/// to a copy of `pipeline` (so a pipeline that already has them applied is fine) and its curves
+/// to a copy of `lpm_file` (so an LPM file that already has them applied is fine) and its curves
 /// drive the meshes.
 pub fn run_sweep(
-    pipeline: &LpmFile,
+    lpm_file: &LpmFile,
     stiffness: Option<(&StiffnessFile, &str)>,
     req: &SweepRequest,
 ) -> Result<ResponseReport, LpmError> {
-    let dm = DynamicModel::new(pipeline, stiffness, req.cracked_mesh.as_deref())?;
+    let dm = DynamicModel::new(lpm_file, stiffness, req.cracked_mesh.as_deref())?;
     let depths = dm.depths(req);
     let s = &dm.settings;
     let raws: Vec<CaseRaw> = depths

@@ -355,8 +355,8 @@ pub fn assemble(
     let speed = s.speed_rpm;
     ResponseReport {
         schema_version: SCHEMA_VERSION,
-        model: dm.pipeline.options.name.clone(),
-        pipeline: dm.pipeline.file.clone(),
+        model: dm.lpm_file.options.name.clone(),
+        pipeline: dm.lpm_file.file.clone(),
         stiffness_file: dm.stiffness_file.clone(),
         settings: SettingsOut {
             input_gear: s.input_gear.clone(),

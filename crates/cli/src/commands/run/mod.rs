@@ -1,4 +1,4 @@
-//! `gearfe run [PIPELINE.toml] [--out DIR] [--level coarse|default|fine] [--force]`: the whole
+//! `gearfe run [RIG_FILE.toml] [--out DIR] [--level coarse|default|fine] [--force]`: the whole
 //! chain on the rig file (default `pipelines/back_to_back.toml`, into `results/`), in five steps:
 //!
 //! ```text
@@ -38,7 +38,7 @@ use std::time::Instant;
 pub struct Args {
     /// The rig file.
     #[arg(default_value = "pipelines/back_to_back.toml")]
-    pub pipeline: PathBuf,
+    pub rig_file: PathBuf,
     /// Output folder.
     #[arg(long, default_value = "results")]
     pub out: PathBuf,
@@ -55,7 +55,7 @@ impl Default for Args {
     /// subcommand.
     fn default() -> Args {
         Args {
-            pipeline: PathBuf::from("pipelines/back_to_back.toml"),
+            rig_file: PathBuf::from("pipelines/back_to_back.toml"),
             out: PathBuf::from("results"),
             level: None,
             force: false,
@@ -81,11 +81,11 @@ pub fn run(args: Args) -> Result<(), String> {
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut t = Timings(Vec::new());
     let rig = t.time("read the rig", || {
-        rig::Rig::load(&args.pipeline, args.level.as_deref())
+        rig::Rig::load(&args.rig_file, args.level.as_deref())
     })?;
     eprintln!(
         "{}: {} (level {})",
-        args.pipeline.display(),
+        args.rig_file.display(),
         rig.name,
         rig.level
     );

@@ -33,7 +33,7 @@ pub struct ModalRuns {
     /// Names overridden by stiffness.json.
     pub overridden: Vec<String>,
     /// The LPM file as read (the paper's values).
-    pub paper_pipeline: LpmFile,
+    pub paper_lpm: LpmFile,
     /// Excitations at the operating speed, against the FE model's modes.
     pub interference: Vec<Interference>,
     /// For each FE-model mode: the paper-model mode with the same shape (0-based) and their
@@ -105,27 +105,18 @@ fn interference(rig: &Rig, p: &LpmFile, modes: &Modes) -> Vec<Interference> {
 /// Runs both models into `out/modes_paper` and `out/modes_fe`.
 pub fn modal_three_ways(rig: &Rig, stiffness: &Path, out: &Path) -> Result<ModalRuns, String> {
     let reference = rig.operating.input_gear.as_str();
-    let paper_pipeline = rig.lpm.clone();
-    let (paper, paper_modes) =
-        solve_and_write(&paper_pipeline, &out.join("modes_paper"), reference)?;
-    let mut fe_pipeline = rig.lpm.clone();
+    let paper_lpm = rig.lpm.clone();
+    let (paper, paper_modes) = solve_and_write(&paper_lpm, &out.join("modes_paper"), reference)?;
+    let mut fe_lpm = rig.lpm.clone();
     let file = StiffnessFile::load(stiffness).map_err(|e| e.to_string())?;
     let overridden = file
-        .apply(&mut fe_pipeline, &stiffness.display().to_string())
+        .apply(&mut fe_lpm, &stiffness.display().to_string())
         .map_err(|e| e.to_string())?;
-    let (fe, fe_modes) = solve_and_write(&fe_pipeline, &out.join("modes_fe"), reference)?;
-    let interference = interference(rig, &fe_pipeline, &fe_modes);
+    let (fe, fe_modes) = solve_and_write(&fe_lpm, &out.join("modes_fe"), reference)?;
+    let interference = interference(rig, &fe_lpm, &fe_modes);
     // Only stiffnesses differ between the two models: one mass matrix weights the MAC.
-    let mass = fe_pipeline
-        .build()
-        .map_err(|e| e.to_string())?
-        .mass_matrix();
-    if mass
-        != paper_pipeline
-            .build()
-            .map_err(|e| e.to_string())?
-            .mass_matrix()
-    {
+    let mass = fe_lpm.build().map_err(|e| e.to_string())?.mass_matrix();
+    if mass != paper_lpm.build().map_err(|e| e.to_string())?.mass_matrix() {
         return Err(format!(
             "{}: the FE and paper models have different mass matrices; their modes cannot be paired",
             stiffness.display()
@@ -137,7 +128,7 @@ pub fn modal_three_ways(rig: &Rig, stiffness: &Path, out: &Path) -> Result<Modal
         paper,
         fe,
         overridden,
-        paper_pipeline,
+        paper_lpm,
         interference,
         fe_to_paper,
     })

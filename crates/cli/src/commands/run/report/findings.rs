@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 
 /// Plain-words findings, each computed from the inputs and results.
 pub(super) fn findings_section(r: &Report, s: &mut String) {
-    let paper = &r.modal.paper_pipeline;
+    let paper = &r.modal.paper_lpm;
     let st = &r.stiffness.content;
     let _ = writeln!(s, "## 4. What changed and why\n");
     let analytic = analytic_meshes(r.rig);

@@ -7,23 +7,15 @@ use crate::commands::run::rig::Rig;
 use gearfe_gear::analytic::stage_comparison::{analytic_stages, stage_comparison, StageComparison};
 use std::fmt::Write as _;
 
-/// The analytical rows (PEM, ISO 6336) of the gear stages, by the stage's name in the gear
-/// file (the stage of the same tooth numbers).
+/// The analytical rows (PEM, ISO 6336) of the gear file's stages, by the stage's name.
 pub(super) fn analytic_meshes(rig: &Rig) -> Vec<(String, Result<StageComparison, String>)> {
     match analytic_stages(&rig.gears) {
         Ok(stages) => stages
             .iter()
             .map(|s| {
-                let key = rig
-                    .gears
-                    .stage
-                    .iter()
-                    .find(|g| g.teeth == [s.teeth.0, s.teeth.1])
-                    .map(|g| g.name.clone())
-                    .unwrap_or_else(|| s.name.to_string());
                 // The loop torque on each pinion (in the paper's rig both sit on the input shaft).
                 let row = stage_comparison(s, rig.operating.torque_n_m).map_err(|e| e.to_string());
-                (key, row)
+                (s.name.clone(), row)
             })
             .collect(),
         Err(e) => vec![("all".into(), Err(e.to_string()))],
@@ -44,7 +36,7 @@ fn normal(r: &Report, m: &gearfe_lpm::lpm_file::MeshSpec, k: f64) -> f64 {
         k,
         direction,
         m.helix_angle_deg,
-        r.modal.paper_pipeline.options.helix_cos_power,
+        r.modal.paper_lpm.options.helix_cos_power,
     )
 }
 
@@ -83,7 +75,7 @@ pub(super) fn bearing_analytic(
 pub(super) fn stiffness_section(r: &Report, s: &mut String) {
     let rig = r.rig;
     let st = &r.stiffness.content;
-    let paper = &r.modal.paper_pipeline;
+    let paper = &r.modal.paper_lpm;
     let _ = writeln!(s, "## 1. Stiffnesses\n");
     let _ = writeln!(
         s,
@@ -284,7 +276,7 @@ pub(super) fn bearing_alone(
 /// on the transverse line of action; bearings: k_x and k_y).
 pub(super) fn ratio_groups(r: &Report) -> Vec<Group> {
     let st = &r.stiffness.content;
-    let paper = &r.modal.paper_pipeline;
+    let paper = &r.modal.paper_lpm;
     let analytic = analytic_meshes(r.rig);
     let q = |a: Option<f64>, b: Option<f64>| Some(a? / b?);
     let mut g = Vec::new();
