@@ -224,6 +224,66 @@ mod tests {
         }
     }
 
+    /// Checks the row of `r` in `docs/results/analytic_models.md` (`fillet_share_pct`: the
+    /// fillet-foundation share of the pinion tooth's compliance at the reference radius).
+    fn quote(r: &StageComparison, fillet_share_pct: f64) {
+        let keys: [&str; 14] = match r.stage.name.as_str() {
+            "stage1" => [
+                "stage1_shift",
+                "stage1_eps_alpha",
+                "stage1_eps_beta",
+                "stage1_pem_stress",
+                "stage1_pem_strain",
+                "stage1_pem_min_max",
+                "stage1_iso_c_gamma_alpha",
+                "stage1_iso",
+                "stage1_iso_1nm",
+                "stage1_pem_over_iso",
+                "stage1_iso_over_paper",
+                "stage1_pem_over_paper",
+                "stage1_fillet_share_pct",
+                "stage1_strain_over_stress_pct",
+            ],
+            "stage2" => [
+                "stage2_shift",
+                "stage2_eps_alpha",
+                "stage2_eps_beta",
+                "stage2_pem_stress",
+                "stage2_pem_strain",
+                "stage2_pem_min_max",
+                "stage2_iso_c_gamma_alpha",
+                "stage2_iso",
+                "stage2_iso_1nm",
+                "stage2_pem_over_iso",
+                "stage2_iso_over_paper",
+                "stage2_pem_over_paper",
+                "stage2_fillet_share_pct",
+                "stage2_strain_over_stress_pct",
+            ],
+            other => panic!("docs/results/analytic_models.md has no row for `{other}`"),
+        };
+        let (pem, iso) = (r.pem_plane_stress.mean, r.iso_n_per_m());
+        let iso_1nm = r
+            .iso_paper_load
+            .mesh_stiffness_n_per_m(r.stage.face_width_m * 1e3);
+        let doc = "analytic_models";
+        let q = |k: &str, v: &[f64]| gearfe_quoted::numbers(doc, k, v);
+        q(keys[0], &[r.profile_shift.0, r.profile_shift.1]);
+        q(keys[1], &[r.pem_plane_stress.contact_ratio]);
+        q(keys[2], &[r.pem_plane_stress.overlap_ratio]);
+        q(keys[3], &[pem]);
+        q(keys[4], &[r.pem_plane_strain.mean]);
+        q(keys[5], &[r.pem_plane_stress.min, r.pem_plane_stress.max]);
+        q(keys[6], &[r.iso.c_gamma_alpha]);
+        q(keys[7], &[iso]);
+        q(keys[8], &[iso_1nm]);
+        q(keys[9], &[pem / iso]);
+        q(keys[10], &[iso / paper(r)]);
+        q(keys[11], &[pem / paper(r)]);
+        q(keys[12], &[fillet_share_pct]);
+        q(keys[13], &[100.0 * (r.pem_plane_strain.mean / pem - 1.0)]);
+    }
+
     #[test]
     fn rig_table() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -250,6 +310,7 @@ mod tests {
                 "pinion at reference radius: {c:?}, fillet share {:.3}",
                 c.fillet_foundation / c.total()
             );
+            quote(r, 100.0 * c.fillet_foundation / c.total());
         }
         // NOTES.md: both stages carry a profile shift sum of about 0.9.
         for r in &rows {
