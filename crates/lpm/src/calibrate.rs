@@ -145,7 +145,6 @@ pub fn calibrate(
     params: &[String],
     measured_hz: &[f64],
     pairing: Pairing,
-    zero_tol_rel: f64,
     sigma_rel: f64,
 ) -> Result<Calibration, LpmError> {
     let names = model.param_names();
@@ -165,7 +164,7 @@ pub fn calibrate(
             return Err(LpmError::Numeric(format!("parameter `{p}` is given twice")));
         }
     }
-    let initial = solve_model(model, zero_tol_rel)?;
+    let initial = solve_model(model)?;
     if measured_hz.len() > initial.frequencies_hz.len() {
         return Err(LpmError::Numeric(format!(
             "{} measured frequencies for a model with {} modes",
@@ -182,7 +181,7 @@ pub fn calibrate(
         ));
     }
     let eval = |m: &Model| -> Result<Eval, LpmError> {
-        let modes = solve_model(m, zero_tol_rel)?;
+        let modes = solve_model(m)?;
         let pairs = pair(m, &modes, &initial, &measured, pairing);
         let sens = frequency_sensitivities(m, &modes);
         let r = measured

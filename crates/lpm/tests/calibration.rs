@@ -29,9 +29,9 @@ fn recovers_known_parameter_changes() {
     for (n, f) in params.iter().zip(factors) {
         truth.set_param(n, model.param(n).unwrap() * f);
     }
-    let measured = solve_model(&truth, 1e-9).unwrap().frequencies_hz;
+    let measured = solve_model(&truth).unwrap().frequencies_hz;
     for pairing in [Pairing::Order, Pairing::Mac] {
-        let c = calibrate(&model, &params, &measured, pairing, 1e-9, 1e-3).unwrap();
+        let c = calibrate(&model, &params, &measured, pairing, 1e-3).unwrap();
         for (q, f) in c.params.iter().zip(factors) {
             assert!(
                 (q.ratio - f).abs() < 1e-6 * f,
@@ -58,7 +58,6 @@ fn table6_tested_fit_improves() {
         &params,
         &p.references["tested"].frequencies_hz,
         Pairing::Mac,
-        1e-9,
         1e-3,
     )
     .unwrap();
@@ -75,7 +74,6 @@ fn table6_tested_fit_improves() {
         &all,
         &p.references["tested"].frequencies_hz,
         Pairing::Order,
-        1e-9,
         1e-3,
     )
     .unwrap();
@@ -85,7 +83,6 @@ fn table6_tested_fit_improves() {
         &["nope".to_string()],
         &[0.0, 1.0],
         Pairing::Order,
-        1e-9,
         1e-3
     )
     .is_err());
@@ -97,7 +94,7 @@ fn table6_tested_fit_improves() {
 #[test]
 fn campbell_lines_and_crossings() {
     let p = paper();
-    let modes = solve_model(&p.build().unwrap(), 1e-9).unwrap();
+    let modes = solve_model(&p.build().unwrap()).unwrap();
     let spec = p.campbell.clone().unwrap();
     let r = speed_ratios(&p, "g1");
     assert!((r[1].unwrap() - 34.0 / 36.0).abs() < 1e-12);

@@ -39,7 +39,7 @@ ky_n_per_m = 5.0e8
 fn single_gear_on_bearings() {
     let p = LpmFile::parse(ONE_GEAR, "inline").unwrap();
     let model = p.build().unwrap();
-    let modes = solve_model(&model, 1e-9).unwrap();
+    let modes = solve_model(&model).unwrap();
     let f = &modes.frequencies_hz;
     assert_eq!(f[0], 0.0);
     assert!(rel(f[1], (3.0 * 2.0e8 / 2.5_f64).sqrt() / (2.0 * PI)) < 1e-12);
@@ -61,7 +61,7 @@ fn single_pair_rigid_bearings_matches_torsional_closed_form() {
         b.ky_n_per_m = 4.0e16;
     }
     let model = p.build().unwrap();
-    let modes = solve_model(&model, 1e-12).unwrap();
+    let modes = solve_model(&model).unwrap();
     let (g1, g2) = (&p.gears[0], &p.gears[1]);
     let (r1, r2) = (p.lever_arm(g1, &p.meshes[0]), p.lever_arm(g2, &p.meshes[0]));
     let (j1, j2) = (p.inertia_of(g1).unwrap(), p.inertia_of(g2).unwrap());
@@ -95,7 +95,7 @@ fn three_stage_reflected_inertia() {
         s.k_n_m_per_rad = 1e11;
     }
     let model = p.build().unwrap();
-    let modes = solve_model(&model, 1e-14).unwrap();
+    let modes = solve_model(&model).unwrap();
     let r = |g: usize, m: usize| p.lever_arm(&p.gears[g], &p.meshes[m]);
     let j: Vec<f64> = p.gears.iter().map(|g| p.inertia_of(g).unwrap()).collect();
     let a = r(2, 1) / r(3, 1);
@@ -117,7 +117,7 @@ fn three_stage_reflected_inertia() {
 fn three_stage_rigid_mode_is_kinematic() {
     let p = pipeline("three_stage.toml");
     let model = p.build().unwrap();
-    let modes = solve_model(&model, 1e-9).unwrap();
+    let modes = solve_model(&model).unwrap();
     assert_eq!(modes.frequencies_hz[0], 0.0);
     assert!(modes.frequencies_hz[1] > 1.0);
     let q = &modes.shapes[0];
@@ -176,7 +176,7 @@ fn generalized_problem_with_full_mass_matrix() {
 fn energy_shares_sum_to_one_and_name_paper_modes() {
     let p = pipeline("paper_table6.toml");
     let model = p.build().unwrap();
-    let modes = solve_model(&model, p.options.zero_tol_rel).unwrap();
+    let modes = solve_model(&model).unwrap();
     let e = energy_shares(&model, &modes);
     for (i, m) in e.iter().enumerate() {
         assert!((m.kinetic.iter().sum::<f64>() - 1.0).abs() < 1e-12);
@@ -202,7 +202,7 @@ fn energy_shares_sum_to_one_and_name_paper_modes() {
 fn sensitivities_match_central_differences() {
     let p = pipeline("paper_table6.toml");
     let model = p.build().unwrap();
-    let modes = solve_model(&model, p.options.zero_tol_rel).unwrap();
+    let modes = solve_model(&model).unwrap();
     let sens = frequency_sensitivities(&model, &modes);
     for (j, name) in model.param_names().iter().enumerate() {
         let p0 = model.param(name).unwrap();
@@ -210,7 +210,7 @@ fn sensitivities_match_central_differences() {
         let f_at = |v: f64| {
             let mut m = model.clone();
             m.set_param(name, v);
-            solve_model(&m, 1e-9).unwrap().frequencies_hz
+            solve_model(&m).unwrap().frequencies_hz
         };
         let (fp, fm) = (f_at(p0 + h), f_at(p0 - h));
         for i in 1..12 {

@@ -42,15 +42,11 @@ fn example_stiffness_file_loads_and_keeps_table6() {
     );
     let s = StiffnessFile::load(std::path::Path::new(path)).unwrap();
     let mut p = LpmFile::parse(&paper_text(), "paper").unwrap();
-    let before = solve_model(&p.build().unwrap(), 1e-9)
-        .unwrap()
-        .frequencies_hz;
+    let before = solve_model(&p.build().unwrap()).unwrap().frequencies_hz;
     let names = s.apply(&mut p, path).unwrap();
     assert_eq!(names.len(), 5);
     // The example repeats the printed values, so frequencies must not move (rounding only).
-    let after = solve_model(&p.build().unwrap(), 1e-9)
-        .unwrap()
-        .frequencies_hz;
+    let after = solve_model(&p.build().unwrap()).unwrap().frequencies_hz;
     for (a, b) in before.iter().zip(&after) {
         assert!((a - b).abs() <= 1e-9 * b.max(1.0));
     }
@@ -190,10 +186,10 @@ fn degenerate_models_do_not_panic() {
     // A gear with no springs at all: three rigid modes at 0 Hz.
     let t = "[model]\nname='x'\nhelix_cos_power=2\nlever_radius='pitch'\ninertia='solid_disc'\n[[gears]]\nname='a'\nmass_kg=1.0\npitch_diameter_m=0.1\n";
     let p = LpmFile::parse(t, "free.toml").unwrap();
-    let m = solve_model(&p.build().unwrap(), 1e-9).unwrap();
+    let m = solve_model(&p.build().unwrap()).unwrap();
     assert_eq!(m.frequencies_hz, vec![0.0, 0.0, 0.0]);
     // Huge but finite stiffness ratios still solve.
     let t = paper_text().replace("k_n_per_m = 3283349.660", "k_n_per_m = 1e300");
     let p = LpmFile::parse(&t, "huge.toml").unwrap();
-    let _ = solve_model(&p.build().unwrap(), 1e-9);
+    let _ = solve_model(&p.build().unwrap());
 }

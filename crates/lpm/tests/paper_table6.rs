@@ -13,7 +13,7 @@ fn paper_preset_reproduces_table6_simulated() {
         "/../../pipelines/paper_table6.toml"
     );
     let p = LpmFile::load(std::path::Path::new(path)).unwrap();
-    let modes = solve_model(&p.build().unwrap(), p.options.zero_tol_rel).unwrap();
+    let modes = solve_model(&p.build().unwrap()).unwrap();
     let f = &modes.frequencies_hz;
     let target = &p.references["simulated"].frequencies_hz;
     assert_eq!(f.len(), 12);

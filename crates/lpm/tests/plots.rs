@@ -50,7 +50,7 @@ fn temp_dir(tag: &str) -> PathBuf {
 fn modal_plots_label_every_dof_spring_mode_and_line() {
     let p = common::paper();
     let model = p.build().unwrap();
-    let modes = solve_model(&model, p.options.zero_tol_rel).unwrap();
+    let modes = solve_model(&model).unwrap();
     let c = campbell::campbell(&p, &modes, p.campbell.as_ref().unwrap());
     let r = report::modal_report(&p.options.name, &model, &modes, Some(c));
     let dir = temp_dir("modal");

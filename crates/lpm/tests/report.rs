@@ -10,7 +10,7 @@ fn report_has_the_contract_keys_and_units() {
     );
     let p = LpmFile::load(std::path::Path::new(path)).unwrap();
     let model = p.build().unwrap();
-    let modes = solve_model(&model, p.options.zero_tol_rel).unwrap();
+    let modes = solve_model(&model).unwrap();
     let c = campbell::campbell(&p, &modes, p.campbell.as_ref().unwrap());
     let r = report::modal_report(&p.options.name, &model, &modes, Some(c));
     let v: serde_json::Value = serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();

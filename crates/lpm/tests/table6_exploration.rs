@@ -16,9 +16,7 @@ fn load() -> LpmFile {
 
 fn freqs(p: &LpmFile) -> Vec<f64> {
     let m = p.build().unwrap();
-    solve_model(&m, p.options.zero_tol_rel)
-        .unwrap()
-        .frequencies_hz
+    solve_model(&m).unwrap().frequencies_hz
 }
 
 /// Max relative error over modes 2..=12 except `skip` (1-based), and the per-mode errors.

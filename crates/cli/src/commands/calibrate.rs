@@ -63,7 +63,6 @@ pub fn run(args: Args) -> Result<(), String> {
         &args.params,
         &reference.frequencies_hz,
         pairing,
-        p.options.zero_tol_rel,
         args.sigma_rel,
     )
     .map_err(|e| e.to_string())?;

@@ -27,7 +27,7 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
 /// SVG plots). Returns the report, the modes and the number of plots.
 pub fn solve_and_write(p: &LpmFile, dir: &Path) -> Result<(ModalReport, Modes, usize), String> {
     let model = p.build().map_err(|e| e.to_string())?;
-    let modes = solve_model(&model, p.options.zero_tol_rel).map_err(|e| e.to_string())?;
+    let modes = solve_model(&model).map_err(|e| e.to_string())?;
     let camp = p
         .campbell
         .as_ref()

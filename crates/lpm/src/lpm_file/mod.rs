@@ -47,8 +47,6 @@ pub struct ModelOptions {
     pub helix_cos_power: u32,
     pub lever_radius: LeverRadius,
     pub inertia: InertiaRule,
-    /// Eigenvalues below `zero_tol_rel · λ_max` (also negative ones) are set to 0: rigid modes.
-    pub zero_tol_rel: f64,
 }
 
 /// A gear as described in the file (SI units).

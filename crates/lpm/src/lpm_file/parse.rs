@@ -418,15 +418,18 @@ fn parse_options(cx: &Ctx, m: &RawModel) -> Result<ModelOptions, LpmError> {
             )
         }
     };
-    let zero_tol_rel = match &m.zero_tol_rel {
-        Some(t) => cx.in_range(t, "model.zero_tol_rel", 0.0, 1e-3)?,
-        None => 1e-9,
-    };
+    if let Some(t) = &m.zero_tol_rel {
+        return cx.err(
+            t.span(),
+            "model.zero_tol_rel",
+            "is no longer read: rigid-body modes are found from the springs' topology, \
+             whatever the stiffnesses (gearfe_lpm::modal::solve_model); remove the line",
+        );
+    }
     Ok(ModelOptions {
         name: m.name.clone(),
         helix_cos_power: p as u32,
         lever_radius,
         inertia,
-        zero_tol_rel,
     })
 }

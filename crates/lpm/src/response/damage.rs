@@ -116,7 +116,7 @@ pub fn damage_modal(
     let modal_at = |k_param: f64| -> Result<Vec<f64>, LpmError> {
         let mut m = dm.model.clone();
         m.set_param(&name, k_param);
-        Ok(solve_model(&m, dm.lpm_file.options.zero_tol_rel)?.frequencies_hz)
+        Ok(solve_model(&m)?.frequencies_hz)
     };
     // Healthy references.
     let entry_mean = |d: f64| -> Result<(f64, f64), LpmError> {
@@ -131,7 +131,7 @@ pub fn damage_modal(
     // Sensitivities of the healthy mean model.
     let mut mh = dm.model.clone();
     mh.set_param(&name, h_mean);
-    let modes_h = solve_model(&mh, dm.lpm_file.options.zero_tol_rel)?;
+    let modes_h = solve_model(&mh)?;
     let sens = frequency_sensitivities(&mh, &modes_h);
     let pi = mh
         .param_names()

@@ -241,7 +241,7 @@ impl DynamicModel {
             message: "the LPM file has no [response] table (input_gear, speed_rpm, torque_n_m, preload_shaft, damping; see crates/lpm/README.md)".into(),
         })?;
         let model = p.build()?;
-        let modes = solve_model(&model, p.options.zero_tol_rel)?;
+        let modes = solve_model(&model)?;
         let ratios = gear_ratios(&p, &settings.input_gear)?;
         let meshes = mesh_infos(&p, &model, &settings, stiffness)?;
         let mass = dense(&model.mass_matrix());

@@ -24,7 +24,7 @@ impl DynamicModel {
         for e in ex {
             m.springs[e.spring].value = e.k_max() / e.factor;
         }
-        let modes = solve_model(&m, self.lpm_file.options.zero_tol_rel)?;
+        let modes = solve_model(&m)?;
         Ok(modes.frequencies_hz.iter().copied().fold(0.0, f64::max))
     }
 

@@ -1,5 +1,9 @@
 //! Undamped modes: the generalized symmetric eigenproblem `K Q = ω² M Q` (paper eq 4).
 //!
+//! [`solve_model`] solves an assembled model from its springs, exact at any stiffness ratio and
+//! with the rigid-body modes found from the topology ([`springs`]). [`solve`] below is the
+//! general dense path for given matrices `M`, `K`:
+//!
 //! `M = L Lᵀ` (Cholesky, M symmetric positive definite; diagonal in the planar model but not
 //! assumed so), then the standard symmetric problem `A = L⁻¹ K L⁻ᵀ`, `A U = U Λ`, `Q = L⁻ᵀ U`.
 //! `Q` is mass-normalized (`Qᵀ M Q = I`) because `U` is orthonormal.
@@ -9,6 +13,11 @@
 //! `λ < tol · λ_max` (including negative ones) is set to exactly 0, giving 0 Hz rather than NaN or
 //! noise. A genuinely negative eigenvalue larger than that means K is not semi-definite (bad
 //! input) and is reported as an error.
+
+mod jacobi;
+pub mod springs;
+
+pub use springs::solve_model;
 
 use crate::error::LpmError;
 use faer::{Mat, Side};
@@ -136,13 +145,4 @@ fn backward_solve_transposed(l: faer::MatRef<'_, f64>, b: faer::MatRef<'_, f64>)
         }
     }
     x
-}
-
-/// Modes of an assembled model.
-pub fn solve_model(model: &crate::model::Model, zero_tol_rel: f64) -> Result<Modes, LpmError> {
-    solve(
-        &model.mass_matrix(),
-        &model.stiffness_matrix(),
-        zero_tol_rel,
-    )
 }
