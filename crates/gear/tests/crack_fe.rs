@@ -21,6 +21,8 @@
 //! positions; plane strain, E = 200 GPa, ν = 0.3, b = 80 mm (`[fe]`). Tooth deflection: rigid
 //! motion of the tooth section at the load (as the healthy runs). Tolerances: at each assert.
 
+mod common;
+
 use gearfe_fem::{assemble, factorize, solve, LoadCase, LoadKind, Model};
 use gearfe_gear::analytic::crack::{
     compliances_with_crack_tip, cracked_tooth_compliances, RootCrack,
@@ -266,6 +268,12 @@ fn stiffness_falls_with_depth_and_tends_to_the_healthy_one() {
         let pw = (l1 / l0).ln() / (depths[1] / depths[0]).ln();
         assert!(pw > 1.0 && pw < 2.5, "position {i}: loss ∝ q^{pw:.2}");
     }
+    // the tooth's loss per depth, the mean over the load positions, in percent
+    let loss: Vec<f64> = ratios
+        .iter()
+        .map(|r| 100.0 * (1.0 - r.iter().sum::<f64>() / r.len() as f64))
+        .collect();
+    gearfe_quoted::numbers("fe_stiffness", "crack_tooth_loss_pct", &loss);
 }
 
 /// The crack's effect does not depend on the mesh: k_cracked/k_closed of q = 4 mm at refine 2
@@ -329,6 +337,9 @@ fn cracked_fe_against_the_cracked_potential_energy_model() {
     let n = s.teeth[0].positions.len();
     let mut last_fe = vec![1.0; n];
     let mut last_pem = last_fe.clone();
+    // per depth: FE and PEM k/k0 at the lowest and highest position, the worst ratio (%)
+    let (mut fe_row, mut pem_row, mut worst_row) = (Vec::new(), Vec::new(), Vec::new());
+    let mut foundation = Vec::new();
     for c in cracked {
         let t = &c.tooth;
         let q = t.crack_depth_m;
@@ -351,6 +362,8 @@ fn cracked_fe_against_the_cracked_potential_energy_model() {
                 .unwrap()
                 .total();
             ratio_pem.push(h / cp);
+            let healthy = tooth_compliances(&input, r).unwrap();
+            foundation.push(healthy.fillet_foundation / healthy.total());
             worst_ratio = worst_ratio.max((ratio_fe[i] / ratio_pem[i] - 1.0).abs());
             if i % 8 == 0 {
                 eprintln!(
@@ -400,7 +413,22 @@ fn cracked_fe_against_the_cracked_potential_energy_model() {
                 "q {q}: FE loses less than the PEM at the root"
             );
         }
+        fe_row.push(vec![ratio_fe[0], ratio_fe[n - 1]]);
+        pem_row.push(vec![ratio_pem[0], ratio_pem[n - 1]]);
+        worst_row.push(100.0 * worst_ratio);
     }
+    let doc = "cracked_tooth";
+    let pos = &cracked[0].tooth.cracked.positions;
+    let radii = [pos[0].load_radius_m, pos[n - 1].load_radius_m];
+    gearfe_quoted::numbers(doc, "r_lowest_highest_mm", &radii.map(|r| 1e3 * r));
+    let fe_keys = ["fe_q0_5", "fe_q1", "fe_q2", "fe_q4", "fe_q6"];
+    common::row(doc, &fe_keys, &fe_row);
+    let pem_keys = ["pem_q0_5", "pem_q1", "pem_q2", "pem_q4", "pem_q6"];
+    common::row(doc, &pem_keys, &pem_row);
+    gearfe_quoted::numbers(doc, "pem_worst_pct", &worst_row);
+    let (lo, hi) = common::range(&foundation);
+    gearfe_quoted::number(doc, "pem_foundation_lo_pct", 100.0 * lo);
+    gearfe_quoted::number(doc, "pem_foundation_hi_pct", 100.0 * hi);
 }
 
 /// FE against the fracture-mechanics crack model (`analytic::crack_lefm`): the healthy PEM on
@@ -430,6 +458,10 @@ fn cracked_fe_against_the_fracture_mechanics_crack_model() {
     let n = cracked[0].tooth.cracked.positions.len();
     let mut last = vec![1.0; n];
     let mut last_excess = vec![f64::INFINITY; n];
+    // per depth: the model's k/k0 and ΔC_FE/ΔC_model at the lowest and highest position, the
+    // worst ratio (%), mode II's share at the lowest position, the model's loss spread
+    let (mut model_row, mut dc_row, mut worst_row) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut mode2, mut spreads, mut foundation) = (Vec::new(), Vec::new(), Vec::new());
     for (c, m) in cracked.iter().zip(meshes) {
         let t = &c.tooth;
         let q = t.crack_depth_m;
@@ -444,10 +476,13 @@ fn cracked_fe_against_the_fracture_mechanics_crack_model() {
         let mut worst: f64 = 0.0;
         for (i, lp) in positions.iter().enumerate() {
             let load = lp.pem_load();
-            let healthy = tabulated_compliances(&input, &tooth, &load, None)
-                .unwrap()
-                .total();
+            let healthy = tabulated_compliances(&input, &tooth, &load, None).unwrap();
+            foundation.push(healthy.fillet_foundation / healthy.total());
+            let healthy = healthy.total();
             let dc = crack_compliance(&section, &load, e_prime, input.face_width_m).unwrap();
+            if i == 0 {
+                mode2.push(dc.sliding / dc.total());
+            }
             let r = healthy / (healthy + dc.total());
             let dc_fe =
                 1.0 / t.cracked.positions[i].k_n_per_m - 1.0 / t.closed.positions[i].k_n_per_m;
@@ -486,7 +521,34 @@ fn cracked_fe_against_the_fracture_mechanics_crack_model() {
         }
         assert!(spread > 1.5, "q {q}: model loss spread {spread}");
         assert!(excess[n - 1] < excess[0], "q {q}: {excess:?}");
+        model_row.push(vec![ratio[0], ratio[n - 1]]);
+        dc_row.push(vec![excess[0], excess[n - 1]]);
+        worst_row.push(100.0 * worst);
+        spreads.push(spread);
     }
+    let doc = "cracked_tooth";
+    let keys = ["lefm_q0_5", "lefm_q1", "lefm_q2", "lefm_q4", "lefm_q6"];
+    common::row(doc, &keys, &model_row);
+    let keys = [
+        "lefm_dc_q0_5",
+        "lefm_dc_q1",
+        "lefm_dc_q2",
+        "lefm_dc_q4",
+        "lefm_dc_q6",
+    ];
+    common::row(doc, &keys, &dc_row);
+    gearfe_quoted::numbers(doc, "lefm_worst_pct", &worst_row);
+    let to_centre = cracked[0].tooth.depth_to_centre_line_m;
+    gearfe_quoted::number(doc, "depth_to_centre_line_mm", 1e3 * to_centre);
+    let (lo, hi) = common::range(&mode2);
+    gearfe_quoted::number(doc, "lefm_mode2_lo_pct", 100.0 * lo);
+    gearfe_quoted::number(doc, "lefm_mode2_hi_pct", 100.0 * hi);
+    let (lo, hi) = common::range(&spreads);
+    gearfe_quoted::number(doc, "lefm_spread_lo", lo);
+    gearfe_quoted::number(doc, "lefm_spread_hi", hi);
+    let (lo, hi) = common::range(&foundation);
+    gearfe_quoted::number(doc, "profile_foundation_lo_pct", 100.0 * lo);
+    gearfe_quoted::number(doc, "profile_foundation_hi_pct", 100.0 * hi);
 }
 
 /// The mesh stiffness with one cracked pinion tooth: on exactly the healthy curve's angles;
@@ -502,6 +564,7 @@ fn cracked_mesh_stiffness_over_one_revolution() {
         ..
     } = s.stats(CycleCurve::IndependentPairs);
     let mut last = mean_h;
+    let mut loss = Vec::new();
     for c in cracked {
         assert_eq!(c.cycle.len(), s.cycle.len());
         let mut lower = 0;
@@ -526,7 +589,9 @@ fn cracked_mesh_stiffness_over_one_revolution() {
         assert!((lower as f64 - expect).abs() <= 2.0, "{lower} vs {expect}");
         assert!(mean < last);
         last = mean;
+        loss.push(100.0 * (1.0 - mean / mean_h));
     }
+    gearfe_quoted::numbers("fe_stiffness", "crack_mesh_loss_pct", &loss);
 }
 
 /// The tooth the cycle uses is the healthy tooth plus the compliance the crack adds on its own

@@ -17,6 +17,8 @@
 //! drive flank on a 0.2 mm strip at each of the 17 positions; plane strain, E = 200 GPa, ν = 0.3,
 //! b = 80 mm (`[fe]`). Tolerances: at each assert.
 
+mod common;
+
 use gearfe_fem::Analysis;
 use gearfe_gear::analytic::crack_field::{field_crack_compliance, CrackBody};
 use gearfe_gear::analytic::crack_lefm::CrackCompliance;
@@ -174,6 +176,12 @@ fn cracked_fe_against_the_weight_function_crack_model() {
     let n = r[0].closed.positions.len();
     let mut last = vec![1.0; n];
     let mut last_work = vec![0.0; n];
+    // per depth, for docs/results/cracked_tooth.md
+    let (mut model_row, mut fe_model_row) = (Vec::new(), Vec::new());
+    let (mut work_row, mut sec_row) = (Vec::new(), Vec::new());
+    let (mut worst_row, mut tooth_row, mut body_row) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut spread_model, mut spread_fe) = (Vec::new(), Vec::new());
+    let (mut short_work, mut deep_work, mut deep_strip) = (Vec::new(), Vec::new(), Vec::new());
     for d in r {
         assert!(d.q < d.to_centre_line_m, "q {}: beyond half the tooth", d.q);
         let strip_tooth = CrackBody::Strip {
@@ -185,6 +193,7 @@ fn cracked_fe_against_the_weight_function_crack_model() {
         let (mut worst, mut ratio) = (0.0f64, Vec::new());
         let (mut sec, mut work) = (Vec::new(), Vec::new());
         let (mut worst_tooth, mut worst_body) = (0.0f64, 0.0f64);
+        let mut strip_tooth_ratio = Vec::new();
         for i in 0..n {
             let (cr, cl) = (&d.cracked.positions[i], &d.closed.positions[i]);
             let c0 = cl.compliance_m_per_n;
@@ -195,6 +204,7 @@ fn cracked_fe_against_the_weight_function_crack_model() {
             let r_m = c0 / (c0 + m.total());
             let rt = c0 / (c0 + model(d, i, &strip_tooth).total());
             let rb = c0 / (c0 + model(d, i, &strip_body).total());
+            strip_tooth_ratio.push(rt);
             worst = worst.max((r_fe / r_m - 1.0).abs());
             worst_tooth = worst_tooth.max((r_fe / rt - 1.0).abs());
             worst_body = worst_body.max((r_fe / rb - 1.0).abs());
@@ -267,5 +277,72 @@ fn cracked_fe_against_the_weight_function_crack_model() {
             "q {}: model loss spread {spread}",
             d.q
         );
+        let (fe_lo, fe_hi) = (ratio[0].0, ratio[n - 1].0);
+        let (m_lo, m_hi) = (ratio[0].1, ratio[n - 1].1);
+        model_row.push(vec![m_lo, m_hi]);
+        fe_model_row.push(vec![fe_lo / m_lo, fe_hi / m_hi]);
+        let (w_lo, w_hi) = common::range(&work);
+        work_row.push(vec![w_lo, w_hi]);
+        let (s_lo, s_hi) = common::range(&sec);
+        sec_row.push(vec![s_lo, s_hi]);
+        worst_row.push(100.0 * worst);
+        tooth_row.push(100.0 * worst_tooth);
+        body_row.push(100.0 * worst_body);
+        spread_model.push(spread);
+        spread_fe.push(loss(fe_hi) / loss(fe_lo));
+        if d.q <= 0.002 + 1e-12 {
+            short_work.extend_from_slice(&work);
+        }
+        deep_work = work;
+        deep_strip = strip_tooth_ratio;
     }
+    let doc = "cracked_tooth";
+    let keys = ["wf_q0_5", "wf_q1", "wf_q2", "wf_q4", "wf_q6"];
+    common::row(doc, &keys, &model_row);
+    let keys = [
+        "wf_fe_model_q0_5",
+        "wf_fe_model_q1",
+        "wf_fe_model_q2",
+        "wf_fe_model_q4",
+        "wf_fe_model_q6",
+    ];
+    common::row(doc, &keys, &fe_model_row);
+    let keys = [
+        "wf_work_q0_5",
+        "wf_work_q1",
+        "wf_work_q2",
+        "wf_work_q4",
+        "wf_work_q6",
+    ];
+    common::row(doc, &keys, &work_row);
+    let keys = [
+        "wf_sec_q0_5",
+        "wf_sec_q1",
+        "wf_sec_q2",
+        "wf_sec_q4",
+        "wf_sec_q6",
+    ];
+    common::row(doc, &keys, &sec_row);
+    gearfe_quoted::numbers(doc, "wf_worst_pct", &worst_row);
+    gearfe_quoted::numbers(doc, "wf_worst_tooth_pct", &tooth_row);
+    gearfe_quoted::numbers(doc, "wf_worst_body_pct", &body_row);
+    let (first, deepest) = (&r[0], &r[r.len() - 1]);
+    gearfe_quoted::number(doc, "wf_strip_tooth_mm", 2e3 * first.to_centre_line_m);
+    gearfe_quoted::number(doc, "wf_strip_body_mm", 1e3 * first.body_chord_m);
+    let reach = deepest.q / deepest.to_centre_line_m;
+    gearfe_quoted::number(doc, "wf_deepest_to_centre_line", reach);
+    let (lo, hi) = common::range(&spread_model);
+    gearfe_quoted::number(doc, "wf_spread_model_lo", lo);
+    gearfe_quoted::number(doc, "wf_spread_model_hi", hi);
+    let (lo, hi) = common::range(&spread_fe);
+    gearfe_quoted::number(doc, "wf_spread_fe_lo", lo);
+    gearfe_quoted::number(doc, "wf_spread_fe_hi", hi);
+    // how much less energy the FE releases than the model for the cracks up to 2 mm, in percent
+    let (lo, hi) = common::range(&short_work);
+    gearfe_quoted::number(doc, "wf_short_deficit_lo_pct", 100.0 * (1.0 - hi));
+    gearfe_quoted::number(doc, "wf_short_deficit_hi_pct", 100.0 * (1.0 - lo));
+    gearfe_quoted::number(doc, "wf_deep_excess", common::range(&deep_work).1);
+    let (lo, hi) = common::range(&deep_strip);
+    gearfe_quoted::number(doc, "wf_strip_tooth_q6_lo", lo);
+    gearfe_quoted::number(doc, "wf_strip_tooth_q6_hi", hi);
 }

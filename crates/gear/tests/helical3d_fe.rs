@@ -210,8 +210,8 @@ fn helical_3d_coarse_against_default_level() {
 /// interpolation between the 2-D positions); a line loading every slice ≤ the plane-strain
 /// Σ k′_j dz (+1 %); a line entering or leaving the face is stiffer than the slice model, and
 /// 3-D/slice grows as fewer slices are loaded.
-/// Measured: full lines 0.961–0.964 × the plane-strain slice model (1.035–1.041 × plane
-/// stress), lines on 3, 2, 1 slices 1.24–1.25, 1.68–1.76, 2.78–3.16 ×.
+/// Measured (the full lines' mean ratio, the partial lines' range):
+/// `docs/results/fe_stiffness.md`; the test prints every line.
 #[test]
 fn helical_3d_tooth_against_the_slice_model_along_the_line() {
     let p = pipeline();
@@ -272,6 +272,20 @@ fn helical_3d_tooth_against_the_slice_model_along_the_line() {
             w.map(|i| ratio[i])
         );
     }
+    let (full, partial): (Vec<_>, Vec<_>) = t
+        .lines
+        .iter()
+        .zip(&ratio)
+        .partition(|(l, _)| l.strips.len() == sl.slices);
+    let full: Vec<f64> = full.iter().map(|(_, r)| **r).collect();
+    let partial: Vec<f64> = partial.iter().map(|(_, r)| **r).collect();
+    let doc = "fe_stiffness";
+    let mean_full = full.iter().sum::<f64>() / full.len() as f64;
+    gearfe_quoted::number(doc, "helical3d_full_line", mean_full);
+    let lo = partial.iter().copied().fold(f64::MAX, f64::min);
+    let hi = partial.iter().copied().fold(f64::MIN, f64::max);
+    gearfe_quoted::number(doc, "helical3d_partial_lo", lo);
+    gearfe_quoted::number(doc, "helical3d_partial_hi", hi);
 }
 
 /// The real tooth load, normal to the helical flank (β_b = 11.27° off the transverse plane),

@@ -23,6 +23,8 @@
 //! "slicing method with coupling" corrects exactly this). The 3-D check below measures the
 //! per-unit-width premise on a spur slice.
 
+mod common;
+
 use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::mesh_cycle::{face_slices, CyclePoint, Slice};
 use gearfe_gear::fe::mesh_tooth::{tooth_of_mesh, tooth_of_mesh_with};
@@ -68,8 +70,9 @@ fn stage1() -> StageStiffness {
 /// with the reduced mass of the transverse plane, i.e. it acts along the transverse line of
 /// action per unit face width, the direction of the slice model's values; its c′ carries ISO's
 /// own cos β = 0.978 for helical teeth. Why C_M is divided out: see `mesh_fe.rs` (ideal geometry).
-/// Expectation: the spur stage-2 FE is 1.15 × ISO_th; the helical one lands nearer ISO
-/// (measured 0.98 ×; 1.02 × in the normal-direction convention of the LPM, K_m = k_t / cos²β).
+/// Expectation: the helical stage lands nearer ISO than the spur stage 2 (`mesh_fe.rs`).
+/// Measured values (mean, fluctuation, load sharing, FE/ISO_th, the normal k_t / cos²β and its
+/// multiple of Table 2, ε_γ): `docs/results/fe_stiffness.md`.
 /// Also: load sharing through the rim below the independent pairs; 4 or 5 pairs in contact at
 /// every instant (the paper's eqs 27–28) with the time average ε_γ = ε_α + ε_β.
 #[test]
@@ -121,6 +124,15 @@ fn helical_stage_mesh_stiffness_against_iso_6336() {
     assert!((pairs - eps).abs() < 2.0 / 50.0, "{pairs} vs {eps}");
     assert_eq!(s.cycle.len(), 34 * 50);
     assert_eq!(s.face_slices, 200);
+    let doc = "fe_stiffness";
+    gearfe_quoted::number(doc, "stage1_mean", mean);
+    gearfe_quoted::number(doc, "stage1_fluctuation_pct", 100.0 * (max - min) / mean);
+    gearfe_quoted::number(doc, "stage1_shared", shared);
+    gearfe_quoted::number(doc, "stage1_vs_iso_th", mean / k_iso_th);
+    gearfe_quoted::number(doc, "stage1_normal", mean / cos2);
+    let table2 = common::paper_mesh_stiffness_n_per_m("stage1");
+    gearfe_quoted::number(doc, "stage1_vs_table2", mean / cos2 / table2);
+    gearfe_quoted::number(doc, "stage1_eps_gamma", eps);
 }
 
 /// Goal: the slice model with β = 0 is the spur machinery, on the same code path

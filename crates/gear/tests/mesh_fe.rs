@@ -11,11 +11,12 @@
 //!
 //! Why c_γα/C_M: ISO's C_M = 0.8 is the empirical step from the theoretical (ideal-geometry)
 //! stiffness to measured gears (manufacturing deviations, run-in), which an ideal FE model
-//! does not have. Measured: FE/ISO_th = 1.15 (load sharing 1.08); against c_γα itself the FE is
-//! 1.44× (1.34× with load sharing), which the test prints. ISO's single stiffness c′ against the
-//! FE's largest single-pair value: 1.21× c′_th·C_R·C_B (1.51× c′). (Means integrated over the cycle;
-//! the plain average of the 50 samples per pitch was 1.2 % higher, as its grid starts on a
-//! pair's entry and so counts one sample too many of double contact per pitch.)
+//! does not have. Against c_γα itself and ISO's single stiffness c′ the test prints the ratios.
+//! The means are integrated over the cycle (`fe::mesh_cycle::cycle_mean`), not averaged from
+//! its samples. Measured values (mean, load sharing, FE/ISO_th, FE/Table 3):
+//! `docs/results/fe_stiffness.md`.
+
+mod common;
 
 use gearfe_gear::analytic::iso6336::iso6336_method_b;
 use gearfe_gear::fe::stage::{stage_stiffness, CurveStats, CycleCurve};
@@ -79,4 +80,10 @@ fn spur_stage_mesh_stiffness_against_iso_6336() {
         s.contact_ratio
     );
     assert_eq!(s.cycle.len(), 17 * 50);
+    let doc = "fe_stiffness";
+    gearfe_quoted::number(doc, "stage2_mean", mean);
+    gearfe_quoted::number(doc, "stage2_shared", shared);
+    gearfe_quoted::number(doc, "stage2_vs_iso_th", mean / k_iso_th);
+    let table3 = common::paper_mesh_stiffness_n_per_m("stage2");
+    gearfe_quoted::number(doc, "stage2_vs_table3", mean / table3);
 }

@@ -30,13 +30,12 @@ fn input(p: &GearFile) -> SpurToothInput {
 
 /// FE and both PEMs on the healthy pinion z = 17.
 ///
-/// Measured FE/PEM: classical 1.21 (root) … 1.35 (tip); on the generated profile 1.14 … 1.17,
-/// flat over the path of contact. The fillet in the beam (6.8 mm half thick where it meets the
+/// Measured FE/PEM (classical and on the generated profile): `docs/results/fe_stiffness.md`;
+/// on the profile it is flat over the path of contact. The fillet in the beam (6.8 mm half thick where it meets the
 /// root circle, θ_f = 10.2°, against the classical straight extension at 5.1 mm) removes the part
-/// of the gap that grew towards the tip, i.e. the beam's; what is left is a near-constant 15 %,
-/// which the next test splits at the root section: Sainsot's body term is 12–19 % softer than
-/// the FE body and the beam integrals 7–17 % softer than the FE tooth above the root (most at the
-/// low positions, where the "beam" is a shear block), each with the same share of the total.
+/// of the gap that grew towards the tip, i.e. the beam's; what is left is near-constant, which
+/// the next-but-one test splits at the root section between Sainsot's body term and the beam
+/// integrals (most at the low positions, where the "beam" is a shear block).
 /// Asserted: within 20 % at every position (issue 4's 15 % is missed by up to 1.7 points), closer
 /// to the FE than the classical PEM everywhere, and the remaining gap uniform (max/min < 1.03).
 #[test]
@@ -79,6 +78,8 @@ fn the_pem_on_the_generated_profile_closes_the_gap_to_the_fe_tooth() {
         hi / lo < 1.03,
         "the remaining gap is not uniform: {lo} … {hi}"
     );
+    gearfe_quoted::number("fe_stiffness", "profile_pem_lo", lo);
+    gearfe_quoted::number("fe_stiffness", "profile_pem_hi", hi);
 }
 
 /// The cracked tooth by the PEM on the generated profile, its limiting line through the FE
@@ -237,6 +238,12 @@ fn the_gap_to_the_fe_tooth_split_at_the_root_section() {
         beam_last / beam_first > 1.06,
         "beam {beam_first} → {beam_last}"
     );
+    // how much softer the PEM's parts are than the FE's, in percent
+    let doc = "fe_stiffness";
+    gearfe_quoted::number(doc, "body_softer_lo_pct", 100.0 * (1.0 - body_hi));
+    gearfe_quoted::number(doc, "body_softer_hi_pct", 100.0 * (1.0 - body_lo));
+    gearfe_quoted::number(doc, "beam_softer_lo_pct", 100.0 * (1.0 - beam_hi));
+    gearfe_quoted::number(doc, "beam_softer_hi_pct", 100.0 * (1.0 - beam_lo));
 }
 
 /// The design card's single-tooth deflection test: one tooth, one load position, FE deflection

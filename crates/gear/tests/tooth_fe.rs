@@ -44,17 +44,24 @@ fn ks(t: &ToothStiffness) -> Vec<f64> {
 /// strain modulus) at the same load radii, against the FE section deflection.
 ///
 /// Asserted (a regression guard): within 40 %, the FE stiffer everywhere, the gap growing
-/// towards the tip as bending takes over. Measured 1.21 at the root to 1.35 at the tip; why,
-/// and where the gap goes on the generated profile: `docs/results/fe_stiffness.md`.
+/// towards the tip as bending takes over. Measured values, why, and where the gap goes on the
+/// generated profile: `docs/results/fe_stiffness.md`.
 #[test]
 fn single_tooth_deflection_matches_the_potential_energy_method() {
     let p = pipeline();
     let input = SpurToothInput::of_pipeline(&p, "stage2", 0, Modulus::PlaneStrain).unwrap();
     let t = run("z17_whole_2d.msh");
     let mut worst: f64 = 0.0;
+    // (load radius, FE/PEM, fillet-foundation share of the PEM) per position
+    let mut rows = Vec::new();
     for pos in &t.positions {
         let pem = tooth_compliances(&input, pos.load_radius_m).unwrap();
         let ratio = pos.k_n_per_m * pem.total();
+        rows.push((
+            pos.load_radius_m,
+            ratio,
+            pem.fillet_foundation / pem.total(),
+        ));
         eprintln!(
             "r = {:.3} mm: FE {:.4e} N/m, PEM {:.4e} N/m (fillet-foundation {:.0} % of PEM), FE/PEM {:.3}",
             pos.load_radius_m * 1e3,
@@ -70,6 +77,12 @@ fn single_tooth_deflection_matches_the_potential_energy_method() {
         "FE vs PEM differ by up to {:.1} %",
         100.0 * worst
     );
+    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (root, tip) = (rows[0], rows[rows.len() - 1]);
+    let doc = "fe_stiffness";
+    gearfe_quoted::number(doc, "pem_root", root.1);
+    gearfe_quoted::number(doc, "pem_tip", tip.1);
+    gearfe_quoted::number(doc, "pem_root_foundation_pct", 100.0 * root.2);
 }
 
 /// Three refinement levels of the whole gear (the model used): the finest two within 2 %.
