@@ -309,19 +309,14 @@ fn crack_effect_is_mesh_independent() {
 /// Asserted:
 /// - monotonic in depth at every position, FE and PEM;
 /// - the ratio cracked/healthy of FE and PEM within 15 % up to q = 2 mm (the tip 26 % of the way
-///   to the centre line; measured worst 0.8 %, 3.1 %, 9.1 %). The healthy FE is 21–35 % stiffer
-///   than the healthy classical PEM (tooth_fe.rs; 14–17 % than the profile PEM), so issue 4's
-///   absolute 15 % cannot hold before that gap is closed; the ratio is what the two models say
-///   about the crack. Beyond 2 mm they part
-///   (22 % at 4 mm, 33 % at 6 mm), in a pattern that is asserted: the FE loss is nearly the same
-///   at all positions (highest/lowest within ±25 %), the PEM's grows towards the tip (more than
-///   1.5× the lowest position's) and at the lowest position the FE loses more than the PEM from
-///   q = 1 mm on (at 4 mm 30 % against 10 %). The PEM's limiting line narrows the beam above its
-///   root section only and keeps the healthy fillet-foundation term (50–75 % of the compliance
-///   here, most near the root) although this crack runs down into that region (its tip is below
-///   the root circle from q ≈ 1.1 mm on); the FE crack weakens the tooth's foundation, a root
-///   rotation that every load position feels alike. The fracture-mechanics section flexibility
-///   (next test) does not close this either: it reaches 15 % up to the same 2 mm; the weight
+///   to the centre line). The healthy FE is stiffer than the healthy PEMs (tooth_fe.rs,
+///   profile_pem_fe.rs), so issue 4's absolute 15 % cannot hold before that gap is closed; the
+///   ratio is what the two models say about the crack. Beyond 2 mm they part, in a pattern that
+///   is asserted: the FE loss is nearly the same at all positions (highest/lowest within ±25 %),
+///   the PEM's grows towards the tip (more than 1.5× the lowest position's) and at the lowest
+///   position the FE loses more than the PEM from q = 1 mm on. Why (the limiting line keeps the
+///   healthy fillet foundation): `docs/results/cracked_tooth.md`, section 1. The
+///   fracture-mechanics section flexibility (next test) does not close this either; the weight
 ///   function on the uncracked FE field does, to 6 mm (crack_weight_fe.rs).
 /// - absolute FE/PEM of the cracked tooth within 60 %, a regression guard only (measured 29–34 %
 ///   up to 4 mm, the healthy gap; 55 % at 6 mm at the highest position, where the PEM's beam cut

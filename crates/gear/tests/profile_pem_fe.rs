@@ -1,5 +1,5 @@
 //! The potential-energy method on the generated tooth profile against the FE tooth, healthy and
-//! cracked: does the fillet in the PEM's beam close the 21–35 % gap of tooth_fe.rs?
+//! cracked: does the fillet in the PEM's beam close the gap of tooth_fe.rs?
 //!
 //! Source: `analytic::profile_pem` (Yang & Lin / Tian beam integrals and Sainsot et al. 2004's
 //! fillet foundation on a tabulated profile; the "transition curve" PEM) fed with the rack-cutter
@@ -85,9 +85,8 @@ fn the_pem_on_the_generated_profile_closes_the_gap_to_the_fe_tooth() {
 /// The cracked tooth by the PEM on the generated profile, its limiting line through the FE
 /// crack's tip (h_q = x of the tip), against the FE ratio cracked/closed on the same mesh.
 ///
-/// Measured k/k0 at the lowest / highest position: FE 0.950 / 0.941 (q = 1 mm), 0.870 / 0.855
-/// (2), 0.703 / 0.699 (4); profile PEM 0.981 / 0.968, 0.958 / 0.910, 0.903 / 0.740 — no closer
-/// than the classical PEM (crack_fe.rs): the fillet does not help here, since the limiting line
+/// Measured (the test prints k/k0 at the lowest and highest position; the FE's are in
+/// `docs/results/cracked_tooth.md`): no closer than the classical PEM (crack_fe.rs): the fillet does not help here, since the limiting line
 /// still only narrows the beam and the foundation term keeps its healthy value. Asserted:
 /// monotonic in depth, and the FE loses more at the lowest position at every depth ≥ 1 mm.
 #[test]
@@ -133,7 +132,7 @@ fn the_profile_pem_of_the_cracked_tooth() {
     }
 }
 
-/// Where the 14–17 % of the test above lives: the FE compliance split at the tooth's root section
+/// Where the gap of the test above lives: the FE compliance split at the tooth's root section
 /// into the gear body's part (the least-squares rigid motion of the section at the root height
 /// y_f = 37.98 mm of the profile PEM, the chord on which Sainsot et al. 2004 build the tooth in,
 /// evaluated at the load point along the load direction) and the tooth's part above it (the
@@ -141,17 +140,16 @@ fn the_profile_pem_of_the_cracked_tooth() {
 /// beam integrals (bending + shear + axial) from y_f up.
 ///
 /// Source: the FE model of the test above, measured twice on the same solves; no new model.
-/// Measured (z = 17, bore fixed at r = 20 mm, plane strain), lowest → highest position:
-/// - body FE/Sainsot 0.879 → 0.809, and the body's share of the compliance the same in both
-///   models (FE 74 → 39 %, PEM 73 → 42 %: at most 3 points apart);
-/// - beam FE/PEM 0.825 → 0.926, following the shear term's share of the PEM beam (96 → 52 %):
-///   at the lowest position the tooth above the root is a block 3.4 mm tall on a 13.6 mm root,
-///   where Timoshenko's shear with the factor 1.2 (Tian 2004) is not a valid model of a
+/// Measured (z = 17, bore fixed at r = 20 mm, plane strain; the ranges in
+/// `docs/results/fe_stiffness.md`, every position printed), lowest → highest position:
+/// - body FE/Sainsot falling, and the body's share of the compliance the same in both models;
+/// - beam FE/PEM rising, following the shear term's share of the PEM beam: at the lowest
+///   position the tooth above the root is a block 3.4 mm tall on a 13.6 mm root, where Timoshenko's shear with the factor 1.2 (Tian 2004) is not a valid model of a
 ///   slender beam and overstates the compliance; the higher the load, the more the beam bends
 ///   and the closer the integrals get.
 ///
-/// So the gap is not one term's: both parts of the PEM are 7–19 % softer than the FE, in the same
-/// direction, and the total is 14–17 % off. The split itself is not unique (the body part depends
+/// So the gap is not one term's: both parts of the PEM are softer than the FE, in the same
+/// direction, by similar amounts. The split itself is not unique (the body part depends
 /// on how the root section is fitted), so it is asserted with margins: body FE/Sainsot in
 /// (0.75, 0.92), beam FE/PEM in (0.78, 0.96), the shares within 5 points at every position, and
 /// the beam's gap closing towards the tip (highest/lowest ratio > 1.06, measured 1.12).
