@@ -1,5 +1,5 @@
 //! The potential-energy method on the generated tooth profile against the FE tooth, healthy and
-//! cracked: does the fillet in the PEM's beam close the 21–35 % gap of tooth_fe.rs?
+//! cracked: does the fillet in the PEM's beam close the gap of tooth_fe.rs?
 //!
 //! Source: `analytic::profile_pem` (Yang & Lin / Tian beam integrals and Sainsot et al. 2004's
 //! fillet foundation on a tabulated profile; the "transition curve" PEM) fed with the rack-cutter
@@ -30,13 +30,12 @@ fn input(p: &GearFile) -> SpurToothInput {
 
 /// FE and both PEMs on the healthy pinion z = 17.
 ///
-/// Measured FE/PEM: classical 1.21 (root) … 1.35 (tip); on the generated profile 1.14 … 1.17,
-/// flat over the path of contact. The fillet in the beam (6.8 mm half thick where it meets the
+/// Measured FE/PEM (classical and on the generated profile): `docs/results/fe_stiffness.md`;
+/// on the profile it is flat over the path of contact. The fillet in the beam (6.8 mm half thick where it meets the
 /// root circle, θ_f = 10.2°, against the classical straight extension at 5.1 mm) removes the part
-/// of the gap that grew towards the tip, i.e. the beam's; what is left is a near-constant 15 %,
-/// which the next test splits at the root section: Sainsot's body term is 12–19 % softer than
-/// the FE body and the beam integrals 7–17 % softer than the FE tooth above the root (most at the
-/// low positions, where the "beam" is a shear block), each with the same share of the total.
+/// of the gap that grew towards the tip, i.e. the beam's; what is left is near-constant, which
+/// the next-but-one test splits at the root section between Sainsot's body term and the beam
+/// integrals (most at the low positions, where the "beam" is a shear block).
 /// Asserted: within 20 % at every position (issue 4's 15 % is missed by up to 1.7 points), closer
 /// to the FE than the classical PEM everywhere, and the remaining gap uniform (max/min < 1.03).
 #[test]
@@ -79,14 +78,15 @@ fn the_pem_on_the_generated_profile_closes_the_gap_to_the_fe_tooth() {
         hi / lo < 1.03,
         "the remaining gap is not uniform: {lo} … {hi}"
     );
+    gearfe_quoted::number("fe_stiffness", "profile_pem_lo", lo);
+    gearfe_quoted::number("fe_stiffness", "profile_pem_hi", hi);
 }
 
 /// The cracked tooth by the PEM on the generated profile, its limiting line through the FE
 /// crack's tip (h_q = x of the tip), against the FE ratio cracked/closed on the same mesh.
 ///
-/// Measured k/k0 at the lowest / highest position: FE 0.950 / 0.941 (q = 1 mm), 0.870 / 0.855
-/// (2), 0.703 / 0.699 (4); profile PEM 0.981 / 0.968, 0.958 / 0.910, 0.903 / 0.740 — no closer
-/// than the classical PEM (crack_fe.rs): the fillet does not help here, since the limiting line
+/// Measured (the test prints k/k0 at the lowest and highest position; the FE's are in
+/// `docs/results/cracked_tooth.md`): no closer than the classical PEM (crack_fe.rs): the fillet does not help here, since the limiting line
 /// still only narrows the beam and the foundation term keeps its healthy value. Asserted:
 /// monotonic in depth, and the FE loses more at the lowest position at every depth ≥ 1 mm.
 #[test]
@@ -132,7 +132,7 @@ fn the_profile_pem_of_the_cracked_tooth() {
     }
 }
 
-/// Where the 14–17 % of the test above lives: the FE compliance split at the tooth's root section
+/// Where the gap of the test above lives: the FE compliance split at the tooth's root section
 /// into the gear body's part (the least-squares rigid motion of the section at the root height
 /// y_f = 37.98 mm of the profile PEM, the chord on which Sainsot et al. 2004 build the tooth in,
 /// evaluated at the load point along the load direction) and the tooth's part above it (the
@@ -140,17 +140,16 @@ fn the_profile_pem_of_the_cracked_tooth() {
 /// beam integrals (bending + shear + axial) from y_f up.
 ///
 /// Source: the FE model of the test above, measured twice on the same solves; no new model.
-/// Measured (z = 17, bore fixed at r = 20 mm, plane strain), lowest → highest position:
-/// - body FE/Sainsot 0.879 → 0.809, and the body's share of the compliance the same in both
-///   models (FE 74 → 39 %, PEM 73 → 42 %: at most 3 points apart);
-/// - beam FE/PEM 0.825 → 0.926, following the shear term's share of the PEM beam (96 → 52 %):
-///   at the lowest position the tooth above the root is a block 3.4 mm tall on a 13.6 mm root,
-///   where Timoshenko's shear with the factor 1.2 (Tian 2004) is not a valid model of a
+/// Measured (z = 17, bore fixed at r = 20 mm, plane strain; the ranges in
+/// `docs/results/fe_stiffness.md`, every position printed), lowest → highest position:
+/// - body FE/Sainsot falling, and the body's share of the compliance the same in both models;
+/// - beam FE/PEM rising, following the shear term's share of the PEM beam: at the lowest
+///   position the tooth above the root is a block 3.4 mm tall on a 13.6 mm root, where Timoshenko's shear with the factor 1.2 (Tian 2004) is not a valid model of a
 ///   slender beam and overstates the compliance; the higher the load, the more the beam bends
 ///   and the closer the integrals get.
 ///
-/// So the gap is not one term's: both parts of the PEM are 7–19 % softer than the FE, in the same
-/// direction, and the total is 14–17 % off. The split itself is not unique (the body part depends
+/// So the gap is not one term's: both parts of the PEM are softer than the FE, in the same
+/// direction, by similar amounts. The split itself is not unique (the body part depends
 /// on how the root section is fitted), so it is asserted with margins: body FE/Sainsot in
 /// (0.75, 0.92), beam FE/PEM in (0.78, 0.96), the shares within 5 points at every position, and
 /// the beam's gap closing towards the tip (highest/lowest ratio > 1.06, measured 1.12).
@@ -237,6 +236,12 @@ fn the_gap_to_the_fe_tooth_split_at_the_root_section() {
         beam_last / beam_first > 1.06,
         "beam {beam_first} → {beam_last}"
     );
+    // how much softer the PEM's parts are than the FE's, in percent
+    let doc = "fe_stiffness";
+    gearfe_quoted::number(doc, "body_softer_lo_pct", 100.0 * (1.0 - body_hi));
+    gearfe_quoted::number(doc, "body_softer_hi_pct", 100.0 * (1.0 - body_lo));
+    gearfe_quoted::number(doc, "beam_softer_lo_pct", 100.0 * (1.0 - beam_hi));
+    gearfe_quoted::number(doc, "beam_softer_hi_pct", 100.0 * (1.0 - beam_lo));
 }
 
 /// The design card's single-tooth deflection test: one tooth, one load position, FE deflection
