@@ -6,8 +6,8 @@
 //! - every marker has a number after it and a key unique in its doc,
 //! - every marker's key is named by a test source that also names the doc, so none is orphaned,
 //! - every test a results doc names (`path/file.rs::name`) is a `fn` of that file,
-//! - every results doc but the index and `speed.md` (timings: machine-dependent) quotes at
-//!   least one checked number.
+//! - every results doc but the index (whose example marker is not read) and `speed.md`
+//!   (timings: machine-dependent) quotes at least one checked number.
 //!
 //! A failure names the file and line.
 
@@ -87,7 +87,12 @@ fn every_quoted_number_has_a_test_and_every_named_test_exists() {
     let mut errors = Vec::new();
     for (doc, text) in docs() {
         let name = format!("docs/results/{doc}.md");
-        let markers = gearfe_quoted::markers(&text);
+        // The index explains the marker with an example, which is not a quoted number.
+        let markers = if doc == "README" {
+            Vec::new()
+        } else {
+            gearfe_quoted::markers(&text)
+        };
         if markers.is_empty() && doc != "README" && doc != "speed" {
             errors.push(format!("{name}: quotes no checked number (`<!--q:key-->`)"));
         }
