@@ -13,7 +13,8 @@
 //!
 //! The fully clamped face also stops the Poisson contraction at the root, which beam theory
 //! ignores; at L/h = 10 that stiffens the 3-D answer by a few tenths of a percent, which is why
-//! the tolerance is 1 % and not tighter.
+//! the tolerance is 1 % and not tighter. The measured errors are quoted in
+//! `docs/results/verification.md`, checked here.
 
 mod common;
 use common::*;
@@ -71,8 +72,8 @@ fn cantilever_tet10_converges_to_timoshenko_and_tet4_locks() {
         );
     }
     // Displacement-based elements converge from below (the FE model is too stiff): monotone
-    // increase, with shrinking increments. Measured: −0.93 %, −0.79 %, −0.78 %: the limit
-    // sits 0.78 % under beam theory, the clamped root's restraint of the Poisson contraction.
+    // increase, with shrinking increments. The limit sits a little under beam theory, the
+    // clamped root's restraint of the Poisson contraction.
     assert!(d[0] < d[1] && d[1] < d[2], "not monotone: {d:?}");
     assert!(d[2] - d[1] < d[1] - d[0], "increments do not shrink: {d:?}");
     let err = (d[2] / exact - 1.0).abs();
@@ -90,7 +91,10 @@ fn cantilever_tet10_converges_to_timoshenko_and_tet4_locks() {
         100.0 * t4 / exact
     );
     // Linear tetrahedra lock in bending: with 2 elements through the depth they deliver less
-    // than 70 % of the deflection (measured 52 %), the tet10 on the same mesh over 97 %.
+    // than 70 % of the deflection, the tet10 on the same mesh over 97 %.
     assert!(t4 < 0.7 * exact, "tet4 unexpectedly flexible: {t4:.6e}");
     assert!(d[0] > 0.97 * exact);
+    let errs: Vec<f64> = d.iter().map(|v| 100.0 * (v / exact - 1.0)).collect();
+    gearfe_quoted::numbers("verification", "cantilever_tet10_pct", &errs);
+    gearfe_quoted::number("verification", "cantilever_tet4_pct", 100.0 * t4 / exact);
 }

@@ -6,6 +6,7 @@
 //! Mesh: `meshes/verification/thick_cylinder_tri6.msh`, a quarter annulus a = 0.05 m,
 //! b = 0.1 m, h = 10 mm (gmsh; second-order nodes on the arcs).
 //! BCs: symmetry (u_y = 0 on y = 0, u_x = 0 on x = 0), pressure p = 100 MPa on the bore.
+//! The measured errors are quoted in `docs/results/verification.md`, checked here.
 
 mod common;
 use common::*;
@@ -64,6 +65,7 @@ fn thick_cylinder_plane_strain_matches_lame() {
     );
     assert!(coarse < 1e-3, "coarse: {coarse:.3e}");
     assert!(fine < coarse, "no convergence: {coarse:.3e} -> {fine:.3e}");
+    gearfe_quoted::numbers("verification", "lame_ur_err", &[coarse, fine]);
 }
 
 /// Plane strain displacements do not depend on the thickness (loads and stiffness scale alike).

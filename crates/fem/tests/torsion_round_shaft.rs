@@ -8,7 +8,8 @@
 //! BCs: face z = 0 fully clamped (exact: no warping, no axial motion in pure torsion);
 //! torque T = 100 N·m about z as the shear traction τ = T r / J on z = L.
 //! Measured: `twist = applied work / T` (the work-conjugate rotation), and the same twist
-//! through a rigid coupling and through a distributing coupling at the shaft's end.
+//! through a rigid coupling and through a distributing coupling at the shaft's end. The
+//! measured errors are quoted in `docs/results/verification.md`, checked here.
 
 mod common;
 use common::*;
@@ -54,6 +55,11 @@ fn round_shaft_twist_matches_tl_over_gj() {
     for c in 0..3 {
         assert!(r[c].abs() < 1e-9 * T / R, "reaction force {r:?}");
     }
+    gearfe_quoted::number(
+        "verification",
+        "shaft_traction_pct",
+        100.0 * (twist / exact - 1.0),
+    );
 }
 
 /// Both couplings carry the torque to the end face; the rotation of the reference point equals
@@ -96,6 +102,11 @@ fn coupled_torque_gives_the_same_twist() {
                 u[m.ref_dof(k, c)]
             );
         }
+        let key = match kind {
+            CouplingKind::Rigid => "shaft_rigid_pct",
+            _ => "shaft_distributing_pct",
+        };
+        gearfe_quoted::number("verification", key, 100.0 * (rz / exact - 1.0));
         twists.push(rz);
     }
     assert!(
@@ -142,5 +153,10 @@ fn torque_reacted_by_a_fixed_coupling() {
     assert!(
         f.iter().all(|v| v.abs() < 1e-6 * T / R),
         "reaction force {f:?}"
+    );
+    gearfe_quoted::number(
+        "verification",
+        "shaft_fixed_pct",
+        100.0 * (twist / exact - 1.0),
     );
 }
