@@ -45,6 +45,7 @@ fn recovers_known_parameter_changes() {
 }
 
 /// The Table 6 "tested" column: the fit must reduce the residual and give finite uncertainties.
+/// `docs/results/table6.md` quotes the initial misfit, the 5- and 7-parameter fits (checked here).
 #[test]
 fn table6_tested_fit_improves() {
     let p = paper();
@@ -68,6 +69,59 @@ fn table6_tested_fit_improves() {
         .params
         .iter()
         .all(|q| q.rel_std.is_finite() && q.rel_std > 0.0));
+    let pct = |x: f64| 100.0 * x;
+    gearfe_quoted::number("table6", "rms_initial_pct", pct(c.rms_rel_initial));
+    gearfe_quoted::number("table6", "fit5_rms_pct", pct(c.rms_rel_fitted));
+    let initial_rel = |mode: usize| {
+        let r = c
+            .residuals
+            .iter()
+            .find(|r| r.measured_mode == mode)
+            .unwrap();
+        (r.initial_hz - r.measured_hz) / r.measured_hz
+    };
+    let x_modes: Vec<f64> = [3, 5, 7, 10].map(|m| pct(initial_rel(m))).to_vec();
+    gearfe_quoted::numbers("table6", "initial_x_pct", &x_modes);
+    let y_max = [4, 6, 8, 11]
+        .map(|m| initial_rel(m).abs())
+        .into_iter()
+        .fold(0.0, f64::max);
+    gearfe_quoted::number("table6", "initial_y_max_pct", pct(y_max));
+    let sigma5 = c.params.iter().map(|q| q.rel_std).fold(0.0, f64::max);
+    gearfe_quoted::number("table6", "fit5_sigma_max_pct", pct(sigma5));
+
+    // The 7-parameter set of the doc: the loop's mesh, both shafts, the four bearings' k_x.
+    let params7: Vec<String> = [
+        "stage2", "shaft1", "shaft2", "33208.kx", "33210.kx", "NJ306.kx", "NJ308.kx",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let c7 = calibrate(
+        &model,
+        &params7,
+        &p.references["tested"].frequencies_hz,
+        Pairing::Mac,
+        1e-9,
+        1e-3,
+    )
+    .unwrap();
+    assert!(c7.rms_rel_fitted < c.rms_rel_fitted);
+    gearfe_quoted::number("table6", "fit7_rms_pct", pct(c7.rms_rel_fitted));
+    for q in &c7.params {
+        let (ratio, sigma) = match q.name.as_str() {
+            "stage2" => ("fit7_stage2_ratio", "fit7_stage2_sigma_pct"),
+            "shaft1" => ("fit7_shaft1_ratio", "fit7_shaft1_sigma_pct"),
+            "shaft2" => ("fit7_shaft2_ratio", "fit7_shaft2_sigma_pct"),
+            "33208.kx" => ("fit7_33208_ratio", "fit7_33208_sigma_pct"),
+            "33210.kx" => ("fit7_33210_ratio", "fit7_33210_sigma_pct"),
+            "NJ306.kx" => ("fit7_nj306_ratio", "fit7_nj306_sigma_pct"),
+            "NJ308.kx" => ("fit7_nj308_ratio", "fit7_nj308_sigma_pct"),
+            other => panic!("unexpected parameter {other}"),
+        };
+        gearfe_quoted::number("table6", ratio, q.ratio);
+        gearfe_quoted::number("table6", sigma, pct(q.rel_std));
+    }
     // Underdetermined: both meshes + all stiffnesses (12 > 11 data) → some are unidentifiable.
     let all = model.param_names();
     let c = calibrate(

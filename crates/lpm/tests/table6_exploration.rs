@@ -1,7 +1,7 @@
 //! Systematic exploration of the readings of Tables 1–5 that NOTES.md lists as suspects, scored by
 //! the maximum relative error against Table 6's simulated column (modes 2–12; a mode a value was
 //! fitted to is excluded). Run with `--nocapture` to see the table; `docs/results/table6.md`
-//! keeps the result.
+//! quotes the result, checked here through `gearfe_quoted`.
 
 use gearfe_lpm::lpm_file::{InertiaRule, LeverRadius, LpmFile};
 use gearfe_lpm::solve_model;
@@ -101,7 +101,7 @@ fn explore_table6_interpretations() {
                                         None
                                     };
                                     let (max, errs) = score(&freqs(&p), &target, fit.then_some(12));
-                                    rows.push((max, format!("cos^{cos_pow} {lever:?} {inertia:?} counts {counts:?} swap={swap_shafts} km2_typo={km2_typo} t5b_as_x={t5b_literal} shaft1_fit={fitted:?}"), errs));
+                                    rows.push((max, format!("cos^{cos_pow} {lever:?} {inertia:?} counts {counts:?} swap={swap_shafts} km2_typo={km2_typo} t5b_as_x={t5b_literal} shaft1_fit={fitted:?}"), errs, fitted));
                                 }
                             }
                         }
@@ -115,7 +115,7 @@ fn explore_table6_interpretations() {
         "{} combinations; best 25 (max |rel. error| over counted modes):",
         rows.len()
     );
-    for (max, label, errs) in rows.iter().take(12) {
+    for (max, label, errs, _) in rows.iter().take(12) {
         let e: Vec<String> = errs[1..]
             .iter()
             .map(|e| format!("{:+.4}", e * 100.0))
@@ -126,7 +126,8 @@ fn explore_table6_interpretations() {
             e.join(" ")
         );
     }
-    if let Some((max, label, errs)) = rows.iter().find(|r| r.1.ends_with("shaft1_fit=None")) {
+    let unfitted = rows.iter().find(|r| r.1.ends_with("shaft1_fit=None"));
+    if let Some((max, label, errs, _)) = unfitted {
         let e: Vec<String> = errs[1..]
             .iter()
             .map(|e| format!("{:+.4}", e * 100.0))
@@ -138,30 +139,48 @@ fn explore_table6_interpretations() {
         );
     }
     // Best combination when one suspect is read the other way (all else free, shaft1 fitted).
-    for (what, pat) in [
-        ("cos^0", "cos^0 "),
-        ("cos^1", "cos^1 "),
-        ("cos^3 (eqs 17-19 literal)", "cos^3 "),
-        ("base radius", " Base "),
-        ("J as printed", " Given "),
-        ("counts 1/1/1/1", "[1, 1, 1, 1]"),
-        ("counts 2/2/1/1", "[2, 2, 1, 1]"),
-        ("shafts swapped", "swap=true"),
-        ("Table 3 as 1,145,626.902", "km2_typo=true"),
-        ("Table 5(b) row 2 as x", "t5b_as_x=true"),
+    // The key each is quoted under in docs/results/table6.md.
+    for (what, pat, key) in [
+        ("cos^0", "cos^0 ", "cos0_max_pct"),
+        ("cos^1", "cos^1 ", "cos1_max_pct"),
+        ("cos^3 (eqs 17-19 literal)", "cos^3 ", "cos3_max_pct"),
+        ("base radius", " Base ", "base_max_pct"),
+        ("J as printed", " Given ", "given_max_pct"),
+        ("J as printed / 4", " GivenQuartered ", "quartered_max_pct"),
+        ("counts 1/1/1/1", "[1, 1, 1, 1]", "counts1111_max_pct"),
+        ("counts 2/2/1/1", "[2, 2, 1, 1]", "counts2211_max_pct"),
+        ("shafts swapped", "swap=true", "swapped_max_pct"),
+        (
+            "Table 3 as 1,145,626.902",
+            "km2_typo=true",
+            "km2_typo_max_pct",
+        ),
+        ("Table 5(b) row 2 as x", "t5b_as_x=true", "t5b_x_max_pct"),
     ] {
-        if let Some(r) = rows
+        let r = rows
             .iter()
             .find(|r| r.1.contains(pat) && !r.1.ends_with("None"))
-        {
-            println!("best with {what:<28}: {:8.4} %", r.0 * 100.0);
-        }
+            .expect("every suspect has a combination with shaft 1 fitted");
+        println!("best with {what:<28}: {:8.4} %", r.0 * 100.0);
+        gearfe_quoted::number("table6", key, r.0 * 100.0);
     }
     let mut lit = base.clone();
     lit.options.inertia = InertiaRule::Given;
+    let literal = score(&freqs(&lit), &target, None).0;
     println!(
         "printed tables literally (J as given, cos^2, pitch): max {:.3} %",
-        score(&freqs(&lit), &target, None).0 * 100.0
+        literal * 100.0
     );
     assert!(rows[0].0.is_finite());
+    let best_kt13 = rows[0].3.expect("the best reading fits shaft 1");
+    gearfe_quoted::number("table6", "combinations", rows.len() as f64);
+    gearfe_quoted::number("table6", "best_max_pct", rows[0].0 * 100.0);
+    gearfe_quoted::number("table6", "literal_max_pct", literal * 100.0);
+    gearfe_quoted::number("table6", "unfitted_max_pct", unfitted.unwrap().0 * 100.0);
+    gearfe_quoted::number("table6", "kt13_fitted", best_kt13);
+    gearfe_quoted::number(
+        "table6",
+        "kt13_over_kt24",
+        best_kt13 / base.shafts[1].k_n_m_per_rad,
+    );
 }
