@@ -88,6 +88,11 @@ fn spectrum_writes_response_csv_and_plots() {
     assert!(csv.lines().next().unwrap().contains("stage2.dte [m]"));
     let t = std::fs::read_to_string(dir.join("time_healthy.csv")).unwrap();
     assert!(t.starts_with("time [s],g3 angle [deg],"));
+    // Quoted in docs/results/response.md.
+    let resolution = r["spectrum"]["resolution_hz"].as_f64().unwrap();
+    gearfe_quoted::number("response", "resolution_hz", resolution);
+    let steps = r["step"]["steps_per_revolution"].as_f64().unwrap();
+    gearfe_quoted::number("response", "steps_per_rev", steps);
 }
 
 #[test]

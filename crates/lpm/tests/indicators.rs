@@ -49,8 +49,8 @@ fn on_bin_sinusoid_amplitude_is_exact() {
 }
 
 /// Off-bin, the flat-top window keeps the amplitude within 0.12 % (its 0.01 dB scalloping;
-/// measured worst case over an eighth-bin grid 0.112 %); Hann loses 15.1 % at half a bin
-/// (−1.42 dB), as its theory says.
+/// worst case over an eighth-bin grid); Hann loses 15 % at half a bin, as its theory says
+/// (measured: `docs/results/response.md`).
 #[test]
 fn off_bin_amplitudes_flat_top_and_hann_scalloping() {
     let (n, fs) = (4096, 4096.0);
@@ -68,6 +68,8 @@ fn off_bin_amplitudes_flat_top_and_hann_scalloping() {
     let a = s.amplitude.iter().copied().fold(0.0, f64::max);
     // Hann at half a bin: (2/π)/(1 − ¼)·½ = 0.8488 (−1.42 dB).
     assert!((a - 0.848_826).abs() < 2e-3, "hann half-bin {a}");
+    gearfe_quoted::number("response", "flattop_worst_pct", 100.0 * worst_ft);
+    gearfe_quoted::number("response", "hann_half_bin_db", 20.0 * a.log10());
 }
 
 #[test]

@@ -68,6 +68,7 @@ fn mesh_frequencies_at_3000_rpm() {
     assert!((f("stage1") - 1700.0).abs() < 1e-9);
     assert!((f("stage2") - 850.0).abs() < 1e-9);
     assert!((dm.gear_hz(1, 3000.0) - 50.0 * 34.0 / 36.0).abs() < 1e-12);
+    gearfe_quoted::numbers("response", "gmf_hz", &[f("stage1"), f("stage2")]);
 }
 
 /// The static state: the torque shaft carries the requested torque; with the paper's lever arm
@@ -109,13 +110,15 @@ fn static_state_of_the_torque_loop() {
         assert!((forces[0].0[j] / forces[1].0[j] - 1.0).abs() < 1e-9);
         assert!((forces[0].1[j] / forces[1].1[j] - 1.0).abs() < 1e-9);
     }
+    gearfe_quoted::number("response", "static_mesh_force_n", forces[0].0[1]);
 }
 
 /// Constant mesh stiffness (no stiffness curves): started at the static state, the response stays
 /// there. Tolerances from rounding: accelerations are a0·(q₊ − q) with a0 = 4/h² ≈ 1.1e11 s⁻²
 /// and q ≈ 1e-4 rad, so rounding gives ≈ 1e-9 rad/s²; we allow 1e-6 rad/s² and 1e-8 m/s²
 /// (the healthy curve's response is ~1 m/s² and ~1e3 rad/s²), and the DTE stays at its static
-/// value to 1e-10 relative (rounding random walk over the 1.3e5 steps: measured 1.5e-12).
+/// value to 1e-10 relative (rounding random walk over the 1.3e5 steps; measured: rounding level,
+/// `docs/results/response.md`).
 #[test]
 fn constant_stiffness_stays_at_the_static_state() {
     let dm = DynamicModel::new(&common::paper(), None, None).unwrap();
@@ -163,6 +166,7 @@ fn free_decay_reproduces_modal_frequencies_and_damping() {
         _ => unreachable!(),
     };
     let sys = free_system(&dm, false);
+    let (mut worst_f, mut worst_zeta) = (0.0_f64, 0.0_f64);
     for mode in [1usize, 4, 8, 11] {
         let f = dm.modes.frequencies_hz[mode];
         let phi = &dm.modes.shapes[mode];
@@ -210,7 +214,11 @@ fn free_decay_reproduces_modal_frequencies_and_damping() {
             "mode {}: ζ {z_meas}",
             mode + 1
         );
+        worst_f = worst_f.max((f_meas / fd - 1.0).abs());
+        worst_zeta = worst_zeta.max((z_meas / zeta - 1.0).abs());
     }
+    gearfe_quoted::number("response", "decay_f_err", worst_f);
+    gearfe_quoted::number("response", "decay_zeta_err", worst_zeta);
 }
 
 /// Undamped, constant stiffness, loaded: the total energy (kinetic + springs − preload work) is
@@ -297,12 +305,14 @@ fn energy_change_equals_work_of_the_stiffness_variation() {
         "convergence ratio {} ({e4} → {e8})",
         e4 / e8
     );
+    gearfe_quoted::number("response", "work_err_8x", e8);
+    gearfe_quoted::number("response", "work_convergence_ratio", e4 / e8);
 }
 
 /// The reduced Newmark step (nonlinear solve on the mesh deflections) and the plain peer (full
 /// matrix assembled and factored every iteration) give the same trajectory through contact
-/// changes: 1e-8 of the state (measured 2.5e-9 after ~600 contact changes, each of which can
-/// amplify rounding-level differences of the switching instant): a tip relief larger than the static deflection at 0.2 N·m makes
+/// changes: 1e-8 of the state (after ~600 contact changes, each of which can amplify
+/// rounding-level differences of the switching instant): a tip relief larger than the static deflection at 0.2 N·m makes
 /// tooth pairs leave and re-enter contact every mesh period.
 #[test]
 fn reduced_step_matches_dense_peer_through_contact_changes() {
@@ -420,6 +430,7 @@ fn crack_sweep_indicators_trend_with_depth() {
     let fm4: Vec<f64> = ind["fm4"].iter().map(|x| x.unwrap()).collect();
     assert!((fm4[0] - 3.0).abs() < 0.3, "healthy FM4 {}", fm4[0]);
     assert!(fm4[1..].iter().all(|&x| x > fm4[0]), "{fm4:?}");
+    let ser: Vec<f64> = ind["ser"].iter().map(|x| x.unwrap()).collect();
     // Noise-free healthy: no sidebands, FM4 undefined.
     let p0 = common::paper();
     let r0 = run_sweep(
@@ -441,6 +452,8 @@ fn crack_sweep_indicators_trend_with_depth() {
             .map(|l| l.contains("GMF")),
         Some(true)
     );
+    gearfe_quoted::numbers("response", "sweep_ser", &ser);
+    gearfe_quoted::numbers("response", "sweep_fm4", &fm4);
 }
 
 /// A depth between two cracked[] entries is interpolated (and says so); beyond the deepest, or
@@ -537,6 +550,17 @@ fn damage_shifts_the_mesh_mode() {
             .iter()
             .fold(0.0_f64, |a, b| a.max(b.abs())),
         0.0
+    );
+    gearfe_quoted::number("response", "damage_shift_mean_hz", last.shift_mean_hz[1]);
+    gearfe_quoted::number(
+        "response",
+        "damage_shift_single_hz",
+        last.shift_single_contact_hz[1],
+    );
+    gearfe_quoted::number(
+        "response",
+        "damage_prediction_err_pct",
+        100.0 * (last.predicted_shift_mean_hz[1] / last.shift_mean_hz[1] - 1.0).abs(),
     );
 }
 
