@@ -50,19 +50,20 @@ fn recovers_known_parameter_changes() {
 fn table6_tested_fit_improves() {
     let p = paper();
     let model = p.build().unwrap();
-    let params: Vec<String> = ["stage2", "shaft1", "shaft2", "NJ306.kx", "33208.kx"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let c = calibrate(
-        &model,
-        &params,
-        &p.references["tested"].frequencies_hz,
-        Pairing::Mac,
-        1e-9,
-        1e-3,
-    )
-    .unwrap();
+    // The named parameters fitted to the tested column, MAC pairing.
+    let fit_tested = |names: &[&str]| {
+        let params: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+        calibrate(
+            &model,
+            &params,
+            &p.references["tested"].frequencies_hz,
+            Pairing::Mac,
+            1e-9,
+            1e-3,
+        )
+        .unwrap()
+    };
+    let c = fit_tested(&["stage2", "shaft1", "shaft2", "NJ306.kx", "33208.kx"]);
     println!("{c:#?}");
     assert!(c.rms_rel_fitted < 0.5 * c.rms_rel_initial);
     assert!(c
@@ -91,21 +92,9 @@ fn table6_tested_fit_improves() {
     gearfe_quoted::number("table6", "fit5_sigma_max_pct", pct(sigma5));
 
     // The 7-parameter set of the doc: the loop's mesh, both shafts, the four bearings' k_x.
-    let params7: Vec<String> = [
+    let c7 = fit_tested(&[
         "stage2", "shaft1", "shaft2", "33208.kx", "33210.kx", "NJ306.kx", "NJ308.kx",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    let c7 = calibrate(
-        &model,
-        &params7,
-        &p.references["tested"].frequencies_hz,
-        Pairing::Mac,
-        1e-9,
-        1e-3,
-    )
-    .unwrap();
+    ]);
     assert!(c7.rms_rel_fitted < c.rms_rel_fitted);
     gearfe_quoted::number("table6", "fit7_rms_pct", pct(c7.rms_rel_fitted));
     for q in &c7.params {
