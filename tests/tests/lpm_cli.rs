@@ -153,8 +153,9 @@ fn bad_input_is_an_error_not_a_panic() {
 /// The FE side feeds the LPM through stiffness.json only: `gearfe stiffness` writes the
 /// stage-2 mesh stiffness (and, with `--components`, the shafts and bearings), `gearfe modal
 /// --stiffness` reads it. With the mesh alone the lowest elastic mode moves up (the FE mesh is
-/// ~160× stiffer than Table 3, so mode 2 leaves the stage-2 mesh); with all components every
-/// entry overrides the paper's value and the frequencies stay finite, sorted, mode 1 at 0 Hz.
+/// far stiffer than Table 3, `docs/results/fe_stiffness.md`, so mode 2 leaves the stage-2
+/// mesh); with all components every entry overrides the paper's value and the frequencies stay
+/// finite, sorted, mode 1 at 0 Hz.
 #[test]
 fn fe_stiffness_feeds_the_lpm() {
     let dir = scratch("fe_to_lpm");
