@@ -278,6 +278,22 @@ fn rig_file_errors_name_the_field() {
             text.replace("coarse = []", "medium = []"),
             "fe.bearing_fe.medium",
         ),
+        // Found before any solve (issue 17 items 6 and 10), the depth not in 309 digits.
+        (
+            text.replace("crack_depth_m = 0.004", "crack_depth_m = 0.009"),
+            "damage.crack_depth_m = 0.009 m is beyond the deepest cracked mesh",
+        ),
+        (
+            text.replace("crack_depth_m = 0.004", "crack_depth_m = -1e308"),
+            "got -1e308",
+        ),
+        (
+            text.replace(
+                "stages = [\"stage1\", \"stage2\"]",
+                "stages = [\"stage1\", \"stage1\"]",
+            ),
+            "fe.stages: `stage1` is named twice",
+        ),
     ];
     for (i, (t, needle)) in cases.iter().enumerate() {
         let f = dir.join(format!("pipelines/bad_{i}.toml"));

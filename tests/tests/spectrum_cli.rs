@@ -121,6 +121,38 @@ fn spectrum_errors_name_the_problem() {
     assert!(!out.status.success());
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(e.contains("[response]"), "{e}");
+    // Flags go through the same checks as the LPM file (they panicked, issue 17 item 7).
+    for (flags, says) in [
+        (&["--crack-depth-m", "nan"][..], "crack depth NaN m"),
+        (&["--crack-depth-m=-0.001"][..], "crack depth -0.001 m"),
+        (
+            &["--crack-depth-m", "0.001", "--crack-depth-m", "0.001"][..],
+            "given twice",
+        ),
+        (
+            &["--bench", "--bench-seconds", "1e308"][..],
+            "--bench-seconds",
+        ),
+    ] {
+        let out = gearfe()
+            .args([
+                "spectrum",
+                "pipelines/paper_table6.toml",
+                "--stiffness",
+                SYNTH,
+                "--out",
+            ])
+            .arg(&dir)
+            .args(flags)
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{flags:?}: {e}");
+        assert!(
+            e.contains(says) && !e.contains("panicked"),
+            "{flags:?}: {e}"
+        );
+    }
 }
 
 #[test]

@@ -25,6 +25,10 @@ pub enum LpmError {
     /// The stiffness JSON file is malformed or refers to unknown names.
     #[error("{file}: {message}")]
     Stiffness { file: String, message: String },
+    /// A value the caller gives directly (a command-line flag, a library request) is not
+    /// acceptable; the message names it.
+    #[error("{0}")]
+    Request(String),
     /// A numerical step failed (e.g. the mass matrix is not positive definite).
     #[error("numerical error: {0}")]
     Numeric(String),

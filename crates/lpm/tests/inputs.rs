@@ -135,6 +135,34 @@ fn non_positive_values() {
     assert_field_line(&t, "pitch_diameter_m = nan", "gears.pitch_diameter_m");
 }
 
+/// Values that parse but are outside any gear train (issue 17 items 8–9: they wrote NaN into
+/// `modes.json`, hung the Campbell plot or ran for minutes): each names its field and line.
+#[test]
+fn out_of_range_values_name_the_field_and_line() {
+    for (from, to, field) in [
+        ("mass_kg = 3.3", "mass_kg = 1e-300", "gears.mass_kg"),
+        (
+            "k_n_per_m = 3283349.660",
+            "k_n_per_m = 1e308",
+            "gear_meshes.k_n_per_m",
+        ),
+        (
+            "speed_max_rpm = 6000.0",
+            "speed_max_rpm = 1e308",
+            "campbell.speed_max_rpm",
+        ),
+        ("steps = 60", "steps = 100000000", "campbell.steps"),
+        (
+            "mesh_harmonics = 3",
+            "mesh_harmonics = 4000000000",
+            "campbell.mesh_harmonics",
+        ),
+    ] {
+        let t = paper_text().replacen(from, to, 1);
+        assert_field_line(&t, to, field);
+    }
+}
+
 #[test]
 fn missing_and_unknown_fields_name_the_field_and_line() {
     // Missing field: toml reports the table that lacks it.
@@ -188,8 +216,11 @@ fn degenerate_models_do_not_panic() {
     let p = LpmFile::parse(t, "free.toml").unwrap();
     let m = solve_model(&p.build().unwrap()).unwrap();
     assert_eq!(m.frequencies_hz, vec![0.0, 0.0, 0.0]);
-    // Huge but finite stiffness ratios still solve.
-    let t = paper_text().replace("k_n_per_m = 3283349.660", "k_n_per_m = 1e300");
+    // The stiffest mesh the file accepts (1e22 N/m, 1e13 × the paper's) still solves: finite
+    // frequencies and exactly the loop's one rigid rotation (1e300 is refused when read).
+    let t = paper_text().replace("k_n_per_m = 3283349.660", "k_n_per_m = 1e22");
     let p = LpmFile::parse(&t, "huge.toml").unwrap();
-    let _ = solve_model(&p.build().unwrap());
+    let f = solve_model(&p.build().unwrap()).unwrap().frequencies_hz;
+    assert!(f.iter().all(|x| x.is_finite()), "{f:?}");
+    assert_eq!(f.iter().filter(|&&x| x == 0.0).count(), 1, "{f:?}");
 }

@@ -49,6 +49,10 @@ pub struct Args {
     pub bench_seconds: f64,
 }
 
+/// The longest benchmark run `--bench-seconds` accepts: a minute of simulated time is ~10⁷
+/// steps, minutes of wall time.
+const MAX_BENCH_SECONDS: f64 = 60.0;
+
 fn load(args: &Args) -> Result<(LpmFile, Option<(StiffnessFile, String)>), String> {
     let p = LpmFile::load(&args.lpm_file).map_err(|e| e.to_string())?;
     let sf = match &args.stiffness {
@@ -184,6 +188,12 @@ fn bench(
     seconds: f64,
 ) -> Result<(), String> {
     let e = |x: gearfe_lpm::LpmError| x.to_string();
+    req.validate().map_err(e)?;
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX_BENCH_SECONDS) {
+        return Err(format!(
+            "--bench-seconds {seconds}: expected a number in (0, {MAX_BENCH_SECONDS}] (simulated seconds per run)"
+        ));
+    }
     let rig = DynamicModel::new(p, sf, req.cracked_mesh.as_deref()).map_err(e)?;
     let s = &rig.settings;
     let depths = rig.depths(req);

@@ -11,6 +11,31 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 use toml::Spanned;
 
+/// Physical ranges of the LPM file's numbers: wide enough for any gear train from a watch to a
+/// wind turbine (and for near-rigid idealizations: the modal solver is exact at any stiffness
+/// ratio), narrow enough that no product of them overflows. Masses (kg).
+pub(super) const MASS_KG: (f64, f64) = (1e-6, 1e6);
+/// Polar inertias (kg·m²).
+pub(super) const INERTIA_KG_M2: (f64, f64) = (1e-15, 1e6);
+/// Diameters (m).
+pub(super) const DIAMETER_M: (f64, f64) = (1e-4, 1e2);
+/// Stiffnesses (N/m or N·m/rad).
+pub(super) const STIFFNESS: (f64, f64) = (1e-9, 1e22);
+/// Speeds (r/min).
+pub(super) const SPEED_RPM: (f64, f64) = (1e-6, 1e6);
+/// `x` as a reader wants it in a message: plain between 1e-4 and 1e6, else `1e308`-style.
+pub(super) fn number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Campbell diagram: mesh harmonics drawn and speed steps (each step is one modal solve).
+const MAX_CAMPBELL_HARMONICS: i64 = 100;
+const MAX_CAMPBELL_STEPS: i64 = 10_000;
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawModel {
@@ -120,6 +145,36 @@ impl Ctx<'_> {
         })
     }
 
+    /// A finite number in the physical range `range` (see [`MASS_KG`] and its siblings).
+    pub(super) fn physical(
+        &self,
+        v: &Spanned<f64>,
+        field: &str,
+        range: (f64, f64),
+    ) -> Result<f64, LpmError> {
+        self.in_range(v, field, range.0, range.1)
+    }
+
+    /// A count in `[min, max]`.
+    pub(super) fn count_in(
+        &self,
+        v: &Spanned<i64>,
+        field: &str,
+        min: i64,
+        max: i64,
+    ) -> Result<u32, LpmError> {
+        let x = *v.get_ref();
+        if (min..=max).contains(&x) {
+            Ok(x as u32)
+        } else {
+            self.err(
+                v.span(),
+                field,
+                format!("must be an integer in [{min}, {max}], got {x}"),
+            )
+        }
+    }
+
     /// A finite, strictly positive number.
     pub(super) fn positive(&self, v: &Spanned<f64>, field: &str) -> Result<f64, LpmError> {
         let x = *v.get_ref();
@@ -129,7 +184,7 @@ impl Ctx<'_> {
             self.err(
                 v.span(),
                 field,
-                format!("must be a finite positive number, got {x}"),
+                format!("must be a finite positive number, got {}", number(x)),
             )
         }
     }
@@ -146,6 +201,7 @@ impl Ctx<'_> {
         if x.is_finite() && (lo..=hi).contains(&x) {
             Ok(x)
         } else {
+            let (lo, hi, x) = (number(lo), number(hi), number(x));
             self.err(v.span(), field, format!("must be in [{lo}, {hi}], got {x}"))
         }
     }
@@ -219,7 +275,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
     for g in &raw.gears {
         cx.unique(&mut names, &g.name, "gears.name")?;
         let inertia = match &g.inertia_kg_m2 {
-            Some(j) => Some(cx.positive(j, "gears.inertia_kg_m2")?),
+            Some(j) => Some(cx.physical(j, "gears.inertia_kg_m2", INERTIA_KG_M2)?),
             None => None,
         };
         if inertia.is_none() && options.inertia != InertiaRule::SolidDisc {
@@ -231,9 +287,13 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
         }
         gears.push(GearSpec {
             name: cx.name(&g.name, "gears.name")?,
-            mass_kg: cx.positive(&g.mass_kg, "gears.mass_kg")?,
+            mass_kg: cx.physical(&g.mass_kg, "gears.mass_kg", MASS_KG)?,
             inertia_kg_m2: inertia,
-            pitch_diameter_m: cx.positive(&g.pitch_diameter_m, "gears.pitch_diameter_m")?,
+            pitch_diameter_m: cx.physical(
+                &g.pitch_diameter_m,
+                "gears.pitch_diameter_m",
+                DIAMETER_M,
+            )?,
             teeth: match &g.teeth {
                 Some(t) => Some(cx.count(t, "gears.teeth", 1)?),
                 None => None,
@@ -266,7 +326,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
             name: cx.name(&m.name, "gear_meshes.name")?,
             gear,
             mate,
-            k_n_per_m: cx.positive(&m.k_n_per_m, "gear_meshes.k_n_per_m")?,
+            k_n_per_m: cx.physical(&m.k_n_per_m, "gear_meshes.k_n_per_m", STIFFNESS)?,
             k_direction: gearfe_stiffness::Direction::NormalToFlank,
             pressure_angle_deg: cx.in_range(
                 &m.pressure_angle_deg,
@@ -304,7 +364,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
             name: cx.name(&s.name, "shafts.name")?,
             gear_a: a,
             gear_b: b,
-            k_n_m_per_rad: cx.positive(&s.k_n_m_per_rad, "shafts.k_n_m_per_rad")?,
+            k_n_m_per_rad: cx.physical(&s.k_n_m_per_rad, "shafts.k_n_m_per_rad", STIFFNESS)?,
             fitted_from_mode: s.fitted_from_mode,
             line: line_of(text, s.name.span().start),
         });
@@ -316,8 +376,8 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
             name: cx.name(&b.name, "bearings.name")?,
             gear: cx.gear_ref(&b.gear, "bearings.gear", &gears)?,
             count: cx.count(&b.count, "bearings.count", 1)?,
-            kx_n_per_m: cx.positive(&b.kx_n_per_m, "bearings.kx_n_per_m")?,
-            ky_n_per_m: cx.positive(&b.ky_n_per_m, "bearings.ky_n_per_m")?,
+            kx_n_per_m: cx.physical(&b.kx_n_per_m, "bearings.kx_n_per_m", STIFFNESS)?,
+            ky_n_per_m: cx.physical(&b.ky_n_per_m, "bearings.ky_n_per_m", STIFFNESS)?,
             fitted_from_mode: b.fitted_from_mode,
             line: line_of(text, b.name.span().start),
         });
@@ -343,8 +403,8 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
     let campbell = match &raw.campbell {
         None => None,
         Some(c) => {
-            let lo = cx.positive(&c.speed_min_rpm, "campbell.speed_min_rpm")?;
-            let hi = cx.positive(&c.speed_max_rpm, "campbell.speed_max_rpm")?;
+            let lo = cx.physical(&c.speed_min_rpm, "campbell.speed_min_rpm", SPEED_RPM)?;
+            let hi = cx.physical(&c.speed_max_rpm, "campbell.speed_max_rpm", SPEED_RPM)?;
             if hi <= lo {
                 return cx.err(
                     c.speed_max_rpm.span(),
@@ -360,8 +420,13 @@ pub(super) fn parse(text: &str, file: &str) -> Result<LpmFile, LpmError> {
                 )?,
                 speed_min_rpm: lo,
                 speed_max_rpm: hi,
-                mesh_harmonics: cx.count(&c.mesh_harmonics, "campbell.mesh_harmonics", 1)?,
-                steps: cx.count(&c.steps, "campbell.steps", 2)? as usize,
+                mesh_harmonics: cx.count_in(
+                    &c.mesh_harmonics,
+                    "campbell.mesh_harmonics",
+                    1,
+                    MAX_CAMPBELL_HARMONICS,
+                )?,
+                steps: cx.count_in(&c.steps, "campbell.steps", 2, MAX_CAMPBELL_STEPS)? as usize,
             })
         }
     };

@@ -101,7 +101,10 @@ fn non_negative(cx: &Ctx, v: &Spanned<f64>, field: &str) -> Result<f64, LpmError
         cx.err(
             v.span(),
             field,
-            format!("must be a finite number ≥ 0, got {x}"),
+            format!(
+                "must be a finite number ≥ 0, got {}",
+                super::parse::number(x)
+            ),
         )
     }
 }

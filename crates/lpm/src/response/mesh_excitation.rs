@@ -164,6 +164,12 @@ pub fn curve_for_depth(
     depth_m: f64,
     file: &str,
 ) -> Result<Option<CurveChoice>, LpmError> {
+    if !(depth_m.is_finite() && depth_m >= 0.0) {
+        return Err(bad(
+            file,
+            format!("gear_meshes.{name}: crack depth {depth_m} m, expected a finite number ≥ 0"),
+        ));
+    }
     let Some(h) = &entry.curve else {
         if depth_m > 0.0 {
             return Err(bad(file, format!("gear_meshes.{name}: a crack depth of {depth_m} m needs the healthy curve and cracked[] curves; the entry has no curve")));

@@ -61,6 +61,25 @@ pub struct SweepRequest {
     pub operating_sweep: bool,
 }
 
+impl SweepRequest {
+    /// Checks what the caller gives: every crack depth finite, ≥ 0 and given once.
+    pub fn validate(&self) -> Result<(), LpmError> {
+        for (i, &d) in self.crack_depths_m.iter().enumerate() {
+            if !(d.is_finite() && d >= 0.0) {
+                return Err(LpmError::Request(format!(
+                    "crack depth {d} m (--crack-depth-m): expected a finite number ≥ 0"
+                )));
+            }
+            if self.crack_depths_m[..i].contains(&d) {
+                return Err(LpmError::Request(format!(
+                    "crack depth {d} m (--crack-depth-m) is given twice"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Run the healthy case and every crack depth of `req` in parallel (rayon; the output does not
 /// depend on the thread count), analyse the signals, the eigenfrequency shifts and (if asked)
 /// the operating-condition sweep.
@@ -73,6 +92,7 @@ pub fn run_sweep(
     stiffness: Option<(&StiffnessFile, &str)>,
     req: &SweepRequest,
 ) -> Result<ResponseReport, LpmError> {
+    req.validate()?;
     let dm = DynamicModel::new(lpm_file, stiffness, req.cracked_mesh.as_deref())?;
     let depths = dm.depths(req);
     let s = &dm.settings;

@@ -153,9 +153,11 @@ impl Rig {
         let components = ComponentsFile::load(&components_file)
             .map_err(|e| format!("{name}: parts.components: {e}"))?;
         let lpm = LpmFile::load(&lpm_file).map_err(|e| format!("{name}: parts.lpm: {e}"))?;
-        let level = level.unwrap_or(&t.fe.level).to_string();
-        super::super::stiffness::level_refine(&level)
+        // The file's level is checked even when `--level` overrides it.
+        super::super::stiffness::level_refine(&t.fe.level)
             .map_err(|e| format!("{name}: fe.level: {e}"))?;
+        let level = level.unwrap_or(&t.fe.level).to_string();
+        super::super::stiffness::level_refine(&level).map_err(|e| format!("--level: {e}"))?;
         for (l, names) in &t.fe.bearing_fe {
             super::super::stiffness::level_refine(l)
                 .map_err(|e| format!("{name}: fe.bearing_fe.{l}: {e}"))?;
@@ -199,7 +201,7 @@ impl Rig {
         if let Some(d) = self.crack_depth_m {
             if !(d.is_finite() && d > 0.0) {
                 return Err(format!(
-                    "damage.crack_depth_m must be finite and > 0, got {d}"
+                    "damage.crack_depth_m must be finite and > 0, got {d:e}"
                 ));
             }
         }
@@ -213,7 +215,10 @@ impl Rig {
         if self.stages.is_empty() {
             return Err("fe.stages is empty: name at least one stage of the gear file".into());
         }
-        for s in &self.stages {
+        for (i, s) in self.stages.iter().enumerate() {
+            if self.stages[..i].contains(s) {
+                return Err(format!("fe.stages: `{s}` is named twice"));
+            }
             self.gears
                 .stage(s)
                 .map_err(|e| format!("fe.stages: `{s}`: {e}"))?;
@@ -221,6 +226,25 @@ impl Rig {
                 return Err(format!(
                     "fe.stages: `{s}` is not a gear_meshes name of {}",
                     self.lpm_file.display()
+                ));
+            }
+        }
+        if let Some(d) = self.crack_depth_m {
+            // The cracked case interpolates between the cracked meshes the FE computes; beyond
+            // the deepest it has nothing (found here, before any solve).
+            let deepest = self
+                .gears
+                .mesh
+                .iter()
+                .filter(|m| self.stages.contains(&m.stage))
+                .filter_map(|m| m.crack_depth_m)
+                .fold(0.0, f64::max);
+            if d > deepest {
+                return Err(format!(
+                    "damage.crack_depth_m = {d} m is beyond the deepest cracked mesh of the FE \
+                     stages in {} ({deepest} m): add a mesh with that crack_depth_m or choose a \
+                     depth up to {deepest} m",
+                    self.gears_file.display()
                 ));
             }
         }
