@@ -9,6 +9,9 @@
 //! applied to `pipelines/paper_table6.toml`, whose bearing counts must be the
 //! `support.bearings_per_gear` the series values were made for.
 //!
+//! The bearing rows of `docs/results/table5.md` that need the FE bearings and shafts are quoted
+//! from here.
+//!
 //! It lives in the end-to-end crate because it joins two crates of the chain (components →
 //! stiffness.json → lpm): the components crate itself must not depend on the LPM.
 
@@ -101,6 +104,74 @@ fn pipeline_writes_stiffness_json() {
             e["ky_n_per_m"].as_f64().unwrap(),
             serde_json::to_string(sup).unwrap()
         );
+    }
+    // Quoted in docs/results/table5.md, per bearing at its operating reaction, mean of the two
+    // phases: the NJ bearings by FE, as `gearfe run` has them at every level; the tapered ones
+    // by FE here (the fine level), and by Palmgren / Harris in series with the same shaft, as
+    // the default level has them.
+    let doc = "table5";
+    for b in &r.bearings {
+        let sp = b.support.as_ref().unwrap();
+        let m = b.lpm_model();
+        let secant = m
+            .phases
+            .iter()
+            .map(|p| p.operating.secant_n_per_m)
+            .sum::<f64>()
+            / m.phases.len() as f64;
+        let t5 = b.spec.paper_table5_n_per_m.unwrap();
+        let cost = |series: [f64; 2], alone: [f64; 2]| 100.0 * (1.0 - series[1] / alone[1]);
+        let palmgren = b.analytical[0].lpm_tangent();
+        let palmgren_series = gearfe_components::support::series_per_bearing(
+            palmgren,
+            sp.shaft_bending_n_per_m,
+            sp.housing_n_per_m,
+            sp.bearings_per_gear,
+        );
+        assert_eq!(b.analytical[0].model, "palmgren");
+        match b.spec.name.as_str() {
+            "NJ306" => {
+                gearfe_quoted::numbers(doc, "nj306_fe", &sp.bearing_n_per_m);
+                gearfe_quoted::numbers(doc, "nj306_lpm", &sp.series_per_bearing_n_per_m);
+                gearfe_quoted::number(doc, "nj306_secant", secant);
+                gearfe_quoted::number(doc, "nj306_table5_over_secant", t5[1] / secant);
+                gearfe_quoted::number(
+                    doc,
+                    "nj306_shaft_cost_pct",
+                    cost(sp.series_per_bearing_n_per_m, sp.bearing_n_per_m),
+                );
+            }
+            "NJ308" => {
+                gearfe_quoted::numbers(doc, "nj308_fe", &sp.bearing_n_per_m);
+                gearfe_quoted::numbers(doc, "nj308_lpm", &sp.series_per_bearing_n_per_m);
+                gearfe_quoted::number(doc, "nj308_secant", secant);
+                gearfe_quoted::number(doc, "nj308_table5_over_secant", t5[1] / secant);
+                gearfe_quoted::number(
+                    doc,
+                    "nj308_shaft_cost_pct",
+                    cost(sp.series_per_bearing_n_per_m, sp.bearing_n_per_m),
+                );
+            }
+            "33208" => {
+                gearfe_quoted::numbers(doc, "t33208_fe", &sp.bearing_n_per_m);
+                gearfe_quoted::numbers(doc, "t33208_lpm", &palmgren_series);
+                gearfe_quoted::number(
+                    doc,
+                    "t33208_shaft_cost_pct",
+                    cost(palmgren_series, palmgren),
+                );
+            }
+            "33210" => {
+                gearfe_quoted::numbers(doc, "t33210_fe", &sp.bearing_n_per_m);
+                gearfe_quoted::numbers(doc, "t33210_lpm", &palmgren_series);
+                gearfe_quoted::number(
+                    doc,
+                    "t33210_shaft_cost_pct",
+                    cost(palmgren_series, palmgren),
+                );
+            }
+            other => panic!("docs/results/table5.md quotes no bearing `{other}`"),
+        }
     }
     let rep = r.report();
     eprintln!(

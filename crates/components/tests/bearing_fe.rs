@@ -11,7 +11,7 @@
 //! operating reaction and at every load of the table, and the secant. Goal 25 % (the issue's):
 //! the models differ in kind — the FE has elastic rings and the 2-D (logarithmic) contact
 //! compliance of Hertz's line contact, Palmgren and ISO are empirical 3-D laws (δ ∝ Q^0.9),
-//! so their ratio drifts slowly with load. Measured: printed. The cylindrical bearings run in
+//! so their ratio drifts slowly with load. Measured: `docs/results/bearing_fe.md`. The cylindrical bearings run in
 //! the suite on their committed meshes; the tapered ones need gmsh for theirs (ignored).
 //!
 //! Where the FE and Palmgren differ, which law it is: each FE roller's bore-to-housing approach
@@ -209,19 +209,207 @@ fn ratio_from_the_law(
     worst
 }
 
-/// Bound of [`ratio_from_the_law`]: the FE's approach is within [`ROLLER_LAW_TOL`] (≤ 1.5 %
-/// measured) of the 2-D law roller by roller, and the bearing's tangent mixes rollers loaded
-/// less than the most loaded one, whose law-over-Palmgren ratio is a little larger (it grows
-/// as Q^-0.04): 4 % (measured ≤ 2.3 % for the NJ bearings, the FE below the prediction; ≤ 1.2 %
-/// for the tapered ones).
+/// Bound of [`ratio_from_the_law`]: the FE's approach is within [`ROLLER_LAW_TOL`] of the 2-D
+/// law roller by roller, and the bearing's tangent mixes rollers loaded less than the most
+/// loaded one, whose law-over-Palmgren ratio is a little larger (it grows as Q^-0.04): 4 %
+/// (measured: `docs/results/bearing_fe.md`).
 const RATIO_TOL: f64 = 0.04;
 
 /// Bounds of [`roller_law`] on the approach and on the roller's compression. The roller's part
-/// is Johnson's exact 2-D result (a ≪ r): 2 % for the discretization (measured ≤ 1.0 %). The
-/// approach adds the ring walls, whose half-space datum at the wall's depth stands for a wall
-/// held on a rigid bore or housing: an O(1) error in brackets of ~17 per wall out of ~70, so 3 %
-/// (measured ≤ 1.5 %).
+/// is Johnson's exact 2-D result (a ≪ r): 2 % for the discretization. The approach adds the
+/// ring walls, whose half-space datum at the wall's depth stands for a wall held on a rigid bore
+/// or housing: an O(1) error in brackets of ~17 per wall out of ~70, so 3 %. Measured:
+/// `docs/results/bearing_fe.md`.
 const ROLLER_LAW_TOL: [f64; 2] = [0.03, 0.02];
+
+/// The keys of `docs/results/bearing_fe.md` that [`quote`] fills for one bearing.
+struct Keys {
+    /// Per phase (on roller, straddling): the FE tangent at the loads of the table, its
+    /// difference from Palmgren and from ISO straight, the secant's difference from Palmgren.
+    rows: [[&'static str; 4]; 2],
+    /// The largest FE difference from the 2-D law roller by roller (approach, roller).
+    roller_law: &'static str,
+    /// The largest difference of FE / Palmgren from the law's ratio.
+    ratio_law: &'static str,
+}
+
+fn keys(name: &str) -> Keys {
+    match name {
+        "NJ306" => Keys {
+            rows: [
+                [
+                    "nj306_on_tangent",
+                    "nj306_on_vs_palmgren_pct",
+                    "nj306_on_vs_iso_pct",
+                    "nj306_on_secant_pct",
+                ],
+                [
+                    "nj306_straddle_tangent",
+                    "nj306_straddle_vs_palmgren_pct",
+                    "nj306_straddle_vs_iso_pct",
+                    "nj306_straddle_secant_pct",
+                ],
+            ],
+            roller_law: "nj306_roller_law_pct",
+            ratio_law: "nj306_ratio_law_pct",
+        },
+        "NJ308" => Keys {
+            rows: [
+                [
+                    "nj308_on_tangent",
+                    "nj308_on_vs_palmgren_pct",
+                    "nj308_on_vs_iso_pct",
+                    "nj308_on_secant_pct",
+                ],
+                [
+                    "nj308_straddle_tangent",
+                    "nj308_straddle_vs_palmgren_pct",
+                    "nj308_straddle_vs_iso_pct",
+                    "nj308_straddle_secant_pct",
+                ],
+            ],
+            roller_law: "nj308_roller_law_pct",
+            ratio_law: "nj308_ratio_law_pct",
+        },
+        "33208" => Keys {
+            rows: [
+                [
+                    "t33208_on_tangent",
+                    "t33208_on_vs_palmgren_pct",
+                    "t33208_on_vs_iso_pct",
+                    "t33208_on_secant_pct",
+                ],
+                [
+                    "t33208_straddle_tangent",
+                    "t33208_straddle_vs_palmgren_pct",
+                    "t33208_straddle_vs_iso_pct",
+                    "t33208_straddle_secant_pct",
+                ],
+            ],
+            roller_law: "t33208_roller_law_pct",
+            ratio_law: "t33208_ratio_law_pct",
+        },
+        "33210" => Keys {
+            rows: [
+                [
+                    "t33210_on_tangent",
+                    "t33210_on_vs_palmgren_pct",
+                    "t33210_on_vs_iso_pct",
+                    "t33210_on_secant_pct",
+                ],
+                [
+                    "t33210_straddle_tangent",
+                    "t33210_straddle_vs_palmgren_pct",
+                    "t33210_straddle_vs_iso_pct",
+                    "t33210_straddle_secant_pct",
+                ],
+            ],
+            roller_law: "t33210_roller_law_pct",
+            ratio_law: "t33210_ratio_law_pct",
+        },
+        other => panic!("docs/results/bearing_fe.md quotes no bearing `{other}`"),
+    }
+}
+
+/// Quotes what `check` computed for `b` in `docs/results/bearing_fe.md` (no solve: the FE and
+/// analytical curves, `roller_law`'s and `ratio_from_the_law`'s largest differences).
+fn quote(
+    c: &ComponentsFile,
+    b: &BearingSpec,
+    fe: &FeBearing,
+    an: &[ModelCurves],
+    roller_law: [f64; 2],
+    ratio_law: f64,
+) {
+    let doc = "bearing_fe";
+    let k = keys(&b.name);
+    let pct = |x: f64, y: f64| 100.0 * (x / y - 1.0);
+    for (ph, row) in k.rows.iter().enumerate() {
+        let (f, p, i) = (&fe.curves.phases[ph], &an[0].phases[ph], &an[1].phases[ph]);
+        let t: Vec<f64> = f.curve.iter().map(|q| q.tangent_n_per_m).collect();
+        let vs = |a: &gearfe_components::bearing::PhaseCurve, secant: bool| -> Vec<f64> {
+            f.curve
+                .iter()
+                .zip(&a.curve)
+                .map(|(x, y)| {
+                    if secant {
+                        pct(x.secant_n_per_m, y.secant_n_per_m)
+                    } else {
+                        pct(x.tangent_n_per_m, y.tangent_n_per_m)
+                    }
+                })
+                .collect()
+        };
+        gearfe_quoted::numbers(doc, row[0], &t);
+        gearfe_quoted::numbers(doc, row[1], &vs(p, false));
+        gearfe_quoted::numbers(doc, row[2], &vs(i, false));
+        gearfe_quoted::numbers(doc, row[3], &vs(p, true));
+    }
+    gearfe_quoted::numbers(doc, k.roller_law, &roller_law.map(|x| 100.0 * x));
+    gearfe_quoted::number(doc, k.ratio_law, 100.0 * ratio_law);
+    // At the operating reaction: the tangent matrices against Palmgren's.
+    let op = |m: &ModelCurves, ph: usize| m.phases[ph].operating.tangent_n_per_m;
+    let f = b.operating_force_n;
+    let e = [f[0] / f[0].hypot(f[1]), f[1] / f[0].hypot(f[1])];
+    let along_pct: Vec<f64> = (0..2)
+        .map(|ph| pct(along(op(&fe.curves, ph), e), along(op(&an[0], ph), e)))
+        .collect();
+    let component_pct: Vec<f64> = (0..2)
+        .flat_map(|ph| {
+            let (x, y) = (op(&fe.curves, ph), op(&an[0], ph));
+            [
+                pct(x[0][0], y[0][0]),
+                pct(x[1][1], y[1][1]),
+                pct(x[0][1], y[0][1]),
+            ]
+        })
+        .collect();
+    let range = [
+        component_pct.iter().copied().fold(f64::INFINITY, f64::min),
+        component_pct
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max),
+    ];
+    let (x, y) = (op(&fe.curves, 0), op(&an[0], 0));
+    match b.name.as_str() {
+        "NJ306" => {
+            gearfe_quoted::numbers(doc, "nj306_operating_range_pct", &range);
+            gearfe_quoted::numbers(doc, "nj306_on_operating_fe", &[x[0][0], x[1][1], x[0][1]]);
+            gearfe_quoted::numbers(
+                doc,
+                "nj306_on_operating_palmgren",
+                &[y[0][0], y[1][1], y[0][1]],
+            );
+        }
+        "NJ308" => gearfe_quoted::numbers(doc, "nj308_operating_range_pct", &range),
+        "33208" => {
+            gearfe_quoted::numbers(doc, "t33208_operating_along_pct", &along_pct);
+            gearfe_quoted::numbers(doc, "t33208_on_operating_fe", &[x[0][0], x[1][1]]);
+            gearfe_quoted::numbers(doc, "t33208_on_operating_palmgren", &[y[0][0], y[1][1]]);
+            // The 2-D law over Palmgren at the most loaded roller, on roller: at the operating
+            // reaction and at the loads of the table (load sets 0, 3, 6, 9), and that roller's Q.
+            let q: Vec<f64> = [0, 3, 6, 9]
+                .iter()
+                .map(|&set| {
+                    fe.rollers[0][set]
+                        .iter()
+                        .map(|r| r.q_inner_n)
+                        .fold(0.0, f64::max)
+                })
+                .collect();
+            let law: Vec<f64> = q.iter().map(|&q| law_over_palmgren(c, b, q)).collect();
+            gearfe_quoted::numbers(doc, "t33208_law_q", &q);
+            gearfe_quoted::numbers(doc, "t33208_law_over_palmgren", &law);
+        }
+        "33210" => {
+            gearfe_quoted::numbers(doc, "t33210_operating_along_pct", &along_pct);
+            gearfe_quoted::numbers(doc, "t33210_on_operating_fe", &[x[0][0], x[1][1]]);
+            gearfe_quoted::numbers(doc, "t33210_on_operating_palmgren", &[y[0][0], y[1][1]]);
+        }
+        other => panic!("docs/results/bearing_fe.md quotes no bearing `{other}`"),
+    }
+}
 
 /// FE against Palmgren and ISO/TS 16281 for the rig's bearings of one kind (`BEARINGS=NAME,…`
 /// narrows it), at the tolerance of each.
@@ -248,12 +436,12 @@ fn check(kind: BearingKind) {
         );
         let an = analytical_models_at(b, &b.fe.as_ref().unwrap().loads_n).unwrap();
         // The 25 %, except for the tapered bearings: their FE is the 2-D line-contact
-        // law (`roller_law`, ≤ 0.7 %; a contact-resolution study, components README, moves it
-        // by < 1 %), and that law is 1.16–1.36× Palmgren's tangent at their rollers' loads
-        // (long rollers, l_we = 2.3 D_w, at 0.7–220 N each; `ratio_from_the_law` bounds the FE
-        // at 4 % of that prediction everywhere, the operating reaction included). So 35 % on
-        // the load table (measured ≤ 28 %) and no 25 % bound at their operating reactions
-        // (+34…39 %, where the law alone gives +36 %).
+        // law (`roller_law`; the contact-resolution study of docs/results/bearing_fe.md moves
+        // it by < 1 %), and that law is well above Palmgren's tangent at their rollers' light
+        // loads (long rollers, l_we = 2.3 D_w; `ratio_from_the_law` bounds the FE at 4 % of that
+        // prediction everywhere, the operating reaction included). So 35 % on the load table
+        // and no 25 % bound at their operating reactions, where the law alone is above 25 %
+        // (measured: docs/results/bearing_fe.md).
         let (tol, operating_tol) = if b.contact_angle_deg > 0.0 {
             (0.35, None)
         } else {
@@ -280,6 +468,7 @@ fn check(kind: BearingKind) {
             b.name,
             100.0 * w4
         );
+        quote(&c, b, &fe, &an, w3, w4);
     }
     assert!(
         ran > 0 || !only.is_empty(),

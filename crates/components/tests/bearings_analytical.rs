@@ -6,6 +6,7 @@
 //! the written JSON has exactly the schema's fields (the LPM reader denies unknown ones).
 //! Table 5 is printed for the report, not asserted against: it is internally inconsistent
 //! (the larger bearing of each type is the *softer*, and k_y/k_x = 1.0502 for all four).
+//! The analytical columns of `docs/results/table5.md` are quoted from here.
 
 mod common;
 use gearfe_components::bearing::analytical_models;
@@ -66,6 +67,53 @@ fn four_bearings_against_table5() {
     for t in TABLE5 {
         assert!((t.2 / t.1 - 1.0502).abs() < 5e-5, "Table 5 ratio {}", t.0);
     }
+    // Quoted in docs/results/table5.md: the facts about Table 5, and per bearing at its
+    // operating reaction (mean of the phases) the analytical columns of the table.
+    let doc = "table5";
+    for t in TABLE5 {
+        gearfe_quoted::number(doc, "table5_ky_over_kx", t.2 / t.1);
+    }
+    let t5 = |n: &str| TABLE5.iter().find(|t| t.0 == n).unwrap().1;
+    gearfe_quoted::numbers(
+        doc,
+        "table5_larger_over_smaller",
+        &[t5("NJ308") / t5("NJ306"), t5("33210") / t5("33208")],
+    );
+    let mut crown = Vec::new();
+    for b in &c.bearings {
+        let models = analytical_models(b).unwrap();
+        let [pal, straight, profiled] = [0, 1, 2].map(|i| &models[i]);
+        assert_eq!(
+            [&pal.model, &straight.model, &profiled.model],
+            ["palmgren", "iso16281_straight", "iso16281_profiled"]
+        );
+        let secant = pal
+            .phases
+            .iter()
+            .map(|p| p.operating.secant_n_per_m)
+            .sum::<f64>()
+            / pal.phases.len() as f64;
+        let iso = [straight.lpm_tangent()[1], profiled.lpm_tangent()[1]];
+        crown.push(iso[0] / iso[1]);
+        match b.name.as_str() {
+            "NJ306" => gearfe_quoted::numbers(doc, "nj306_iso_kyy", &iso),
+            "NJ308" => gearfe_quoted::numbers(doc, "nj308_iso_kyy", &iso),
+            "33208" => {
+                gearfe_quoted::numbers(doc, "t33208_palmgren", &pal.lpm_tangent());
+                gearfe_quoted::number(doc, "t33208_secant", secant);
+                gearfe_quoted::numbers(doc, "t33208_iso_kyy", &iso);
+            }
+            "33210" => {
+                gearfe_quoted::numbers(doc, "t33210_palmgren", &pal.lpm_tangent());
+                gearfe_quoted::number(doc, "t33210_secant", secant);
+                gearfe_quoted::numbers(doc, "t33210_iso_kyy", &iso);
+            }
+            other => panic!("docs/results/table5.md quotes no bearing `{other}`"),
+        }
+    }
+    let lo = crown.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = crown.iter().copied().fold(0.0, f64::max);
+    gearfe_quoted::numbers(doc, "iso_crown_softer", &[lo, hi]);
 }
 
 #[test]

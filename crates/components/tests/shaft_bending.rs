@@ -11,16 +11,17 @@
 //! the seat.
 //!
 //! 1. Validation shaft `bending_validation` (tests/data, mesh `meshes/shafts/bending_validation.msh`,
-//!    tet10, h = 6 mm): d 30 mm, 2 × 150 mm spans (span/d = 5), 2 mm wide seats. Measured: FE
-//!    +4.2 % over the pinned Timoshenko beam (the load enters the 20 mm seat as a traction, and
-//!    the steps at the seat add local flexibility a beam does not have; Euler–Bernoulli is 2 %
-//!    stiffer still). Goal 6 %, FE ≥ beam.
+//!    tet10, h = 6 mm): d 30 mm, 2 × 150 mm spans (span/d = 5), 2 mm wide seats. The FE is
+//!    softer than the pinned Timoshenko beam (the load enters the 20 mm seat as a traction, and
+//!    the steps at the seat add local flexibility a beam does not have). Goal 6 %, FE ≥ beam.
 //! 2. The rig shafts, at both gear seats (one factorization with the torsion cases): the gear
 //!    seat (20 mm) sits directly between two bearing seats, spans of about one diameter. Shear
 //!    dominates there — the Euler–Bernoulli deflection is a third of the Timoshenko one — and
-//!    the pinned Timoshenko beam matches the FE within 2 % (measured −0.1 … +1.5 %). Goal 3 %.
-//!    (With every seat node held radially instead, the seats are clamped against tilt and the
-//!    FE is 2–3× stiffer than this: that is a clamp, which a bearing is not.)
+//!    the pinned Timoshenko beam matches the FE within a few %. Bound 8 %. (With every seat node
+//!    held radially instead, the seats are clamped against tilt and the FE is much stiffer:
+//!    that is a clamp, which a bearing is not.)
+//!
+//! Measured: `docs/results/shaft_torsion.md` (bending at the gear seats).
 
 mod common;
 use gearfe_components::shaft::beam::{stepped_beam_bending, stepped_beam_bending_at, SeatSupport};
@@ -49,6 +50,13 @@ fn slender_shaft_deflection_matches_stepped_timoshenko_beam() {
     eprintln!("held-seat Timoshenko beam {:.5e} m", held.timoshenko_m);
     assert!(fe.deflection_m[0] > held.timoshenko_m);
     assert!(e > 0.0 && e < 0.06, "{:.2} %", 100.0 * e);
+    let doc = "shaft_torsion";
+    gearfe_quoted::number(doc, "bend_validation_pct", 100.0 * e);
+    gearfe_quoted::number(
+        doc,
+        "bend_validation_eb",
+        beam.euler_bernoulli_m / beam.timoshenko_m,
+    );
 }
 
 #[test]
@@ -85,6 +93,18 @@ fn rig_shafts_gear_seat_bending_stiffness() {
             assert!(
                 (fe.beam_timoshenko_n_per_m * beam.timoshenko_m / fe.force_n - 1.0).abs() < 1e-12
             );
+            let [k, k_beam, pct, eb] = match fe.seat.as_str() {
+                "gear3_seat" => ["bend_g3_k", "bend_g3_beam", "bend_g3_pct", "bend_g3_eb"],
+                "gear1_seat" => ["bend_g1_k", "bend_g1_beam", "bend_g1_pct", "bend_g1_eb"],
+                "gear4_seat" => ["bend_g4_k", "bend_g4_beam", "bend_g4_pct", "bend_g4_eb"],
+                "gear2_seat" => ["bend_g2_k", "bend_g2_beam", "bend_g2_pct", "bend_g2_eb"],
+                other => panic!("docs/results/shaft_torsion.md quotes no gear seat `{other}`"),
+            };
+            let doc = "shaft_torsion";
+            gearfe_quoted::number(doc, k, fe.k_n_per_m[0]);
+            gearfe_quoted::number(doc, k_beam, fe.beam_timoshenko_n_per_m);
+            gearfe_quoted::number(doc, pct, 100.0 * e);
+            gearfe_quoted::number(doc, eb, beam.euler_bernoulli_m / beam.timoshenko_m);
         }
     }
 }

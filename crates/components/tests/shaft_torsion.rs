@@ -115,19 +115,28 @@ fn rig_shafts_torsional_stiffness_at_17_positions() {
             s.name,
             100.0 * e
         );
-        let [kt, spread, beam, fe_vs_beam] = match s.name.as_str() {
-            "shaft1" => [
-                "shaft1_kt",
-                "shaft1_spread",
-                "shaft1_beam",
-                "shaft1_fe_vs_beam_pct",
-            ],
-            "shaft2" => [
-                "shaft2_kt",
-                "shaft2_spread",
-                "shaft2_beam",
-                "shaft2_fe_vs_beam_pct",
-            ],
+        // Paper Table 4 (K_t13, K_t24), printed: how many times the FE it is.
+        let ([kt, spread, beam, fe_vs_beam, t4_ratio], t4) = match s.name.as_str() {
+            "shaft1" => (
+                [
+                    "shaft1_kt",
+                    "shaft1_spread",
+                    "shaft1_beam",
+                    "shaft1_fe_vs_beam_pct",
+                    "shaft1_table4_ratio",
+                ],
+                2_493_959.718,
+            ),
+            "shaft2" => (
+                [
+                    "shaft2_kt",
+                    "shaft2_spread",
+                    "shaft2_beam",
+                    "shaft2_fe_vs_beam_pct",
+                    "shaft2_table4_ratio",
+                ],
+                1_253_852.805,
+            ),
             other => panic!("docs/results/shaft_torsion.md quotes no shaft `{other}`"),
         };
         let doc = "shaft_torsion";
@@ -135,5 +144,6 @@ fn rig_shafts_torsional_stiffness_at_17_positions() {
         gearfe_quoted::number(doc, spread, r.spread_rel);
         gearfe_quoted::number(doc, beam, r.beam_n_m_per_rad);
         gearfe_quoted::number(doc, fe_vs_beam, 100.0 * e);
+        gearfe_quoted::number(doc, t4_ratio, t4 / r.mean_n_m_per_rad);
     }
 }

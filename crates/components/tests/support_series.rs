@@ -14,8 +14,7 @@
 //!    k_b. Swept over k_b from 0.1 to 10 times k_s/n (so the shaft's share runs from 9 % to
 //!    90 % of the compliance: the formula is really exercised, not hidden behind a dominant
 //!    term). The difference is what the formula neglects: the far seats' share of the load and
-//!    the seat tilt an elastic seat allows. Goal 3 %; measured ≤ 1.0 % (largest when bearing and
-//!    shaft are equally stiff).
+//!    the seat tilt an elastic seat allows. Goal 3 %; measured: `docs/results/table5.md`.
 
 mod common;
 use gearfe_components::components_file::SegmentRole;
@@ -93,4 +92,5 @@ fn series_formula_against_beam_on_elastic_seats() {
         }
     }
     eprintln!("largest difference {:.3} %", 100.0 * worst);
+    gearfe_quoted::number("table5", "support_series_worst_pct", 100.0 * worst);
 }

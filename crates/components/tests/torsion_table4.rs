@@ -1,24 +1,20 @@
-//! Why the FE shafts are 8–41× softer than the paper's Table 4 — the shaft layout of
+//! Why the FE shafts are much softer than the paper's Table 4 — the shaft layout of
 //! `pipelines/components.toml` is an assumption, so this checks what no layout can change.
 //!
 //! Saint-Venant (k = G J / L, G = 76.9 GPa, J = π d⁴/32) on the pieces the torque cannot avoid:
 //! 1. Each gear sits between two bearings (paper Fig. 1, section 2.2.4: every gear has its own
 //!    bearings), so the torque from one gear to the other crosses one bearing seat of the first
 //!    gear, whose diameter is the catalogue bore: NJ 306 d = 30 mm (B = 19 mm) on shaft 1,
-//!    NJ 308 d = 40 mm (B = 23 mm) on shaft 2. That seat alone is a torsion spring of
-//!    3.2e5 N·m/rad (shaft 1) and 8.4e5 N·m/rad (shaft 2): Table 4's 2.49e6 and 1.25e6 are
-//!    7.7× and 1.5× stiffer than this one segment.
+//!    NJ 308 d = 40 mm (B = 23 mm) on shaft 2. Table 4 is checked to be stiffer than that one
+//!    segment alone.
 //! 2. Even with the gears touching each other and no bearing between them, the torque enters
 //!    and leaves through the two gear seats (a third of each seat's length counts, the
-//!    distributing-coupling reading of `shaft::beam`): 1.24e6 N·m/rad for shaft 1 (seats d 35 and
-//!    45 × 20 mm) — half of Table 4's K_t13. Shaft 2's 1.25e6 would need its two gears, which
-//!    sit in two different gearboxes joined by the hydraulic torque actuator, within ~15 mm of
-//!    each other on a 40 mm shaft.
+//!    distributing-coupling reading of `shaft::beam`); and the gap between the seats that
+//!    Table 4's value would leave, on the bearing seat's diameter, is computed.
+//! 3. The shaft with a rigid body: what the seats alone allow.
 //!
-//! So Table 4 is not the torsion of any steel shaft that carries these gears and bearings; the
-//! factor between it and the FE is not a property of the assumed layout (its 200 mm body is, if
-//! anything, short and thick for a back-to-back rig, whose loop shafts are long torsion bars).
-//! The share of each segment in the FE shafts' compliance is printed.
+//! The values, the share of each segment in the FE shafts' compliance and what they say are in
+//! `docs/results/shaft_torsion.md`.
 
 mod common;
 use gearfe_components::shaft::beam::{polar_moment, torque_path};
@@ -76,6 +72,55 @@ fn table4_is_stiffer_than_any_layout_with_these_seats() {
             1.0 / thirds
         );
         assert!(t4 > k_seat, "{name}: Table 4 above the bearing seat alone");
+        // 3. The gap Table 4 would leave between the two gear seats on the bearing seat's
+        // diameter, and the shaft with a rigid body.
+        let body = path.iter().find(|p| p.segment == "body").unwrap();
+        let gap = (1.0 / t4 - thirds) * g * polar_moment(seat.diameter_m);
+        let rigid_body = 1.0 / (total - body.compliance_rad_per_n_m);
+        eprintln!(
+            "    gap at Table 4 {:.1} mm of d {:.0} mm; rigid body {:.3e}",
+            gap * 1e3,
+            seat.diameter_m * 1e3,
+            rigid_body
+        );
+        let share = |seg: &str| 100.0 * path.iter().find(|p| p.segment == seg).unwrap().share;
+        let doc = "shaft_torsion";
+        match name {
+            "shaft1" => {
+                gearfe_quoted::numbers(
+                    doc,
+                    "shaft1_shares_pct",
+                    &[
+                        share("body"),
+                        share("nj306_b"),
+                        share("t33208_a"),
+                        share("gear3_seat"),
+                        share("gear1_seat"),
+                    ],
+                );
+                gearfe_quoted::number(doc, "nj306_seat_kt", k_seat);
+                gearfe_quoted::number(doc, "nj306_seat_t4_ratio", t4 / k_seat);
+                gearfe_quoted::number(doc, "shaft1_gear_seats_kt", 1.0 / thirds);
+                gearfe_quoted::number(doc, "shaft1_rigid_body_kt", rigid_body);
+            }
+            "shaft2" => {
+                gearfe_quoted::numbers(
+                    doc,
+                    "shaft2_shares_pct",
+                    &[
+                        share("body"),
+                        share("nj308_b"),
+                        share("t33210_a"),
+                        share("gear4_seat"),
+                        share("gear2_seat"),
+                    ],
+                );
+                gearfe_quoted::number(doc, "nj308_seat_kt", k_seat);
+                gearfe_quoted::number(doc, "nj308_seat_t4_ratio", t4 / k_seat);
+                gearfe_quoted::number(doc, "shaft2_table4_gap_mm", gap * 1e3);
+            }
+            other => panic!("docs/results/shaft_torsion.md quotes no shaft `{other}`"),
+        }
     }
     // By hand: G J / L of NJ 306's seat = 76.923e9 · π 0.03⁴/32 / 0.019 = 3.219e5.
     let k = 76.923e9 * std::f64::consts::PI * 0.03f64.powi(4) / 32.0 / 0.019;
