@@ -129,47 +129,38 @@ fn pipeline_writes_stiffness_json() {
             sp.bearings_per_gear,
         );
         assert_eq!(b.analytical[0].model, "palmgren");
+        // The NJ bearings: [bearing alone, LPM spring, secant, Table 5 over the secant, the
+        // shaft's cost]; the tapered ones: [FE alone, the default level's LPM spring, its cost].
+        let nj = |k: [&str; 5]| {
+            gearfe_quoted::numbers(doc, k[0], &sp.bearing_n_per_m);
+            gearfe_quoted::numbers(doc, k[1], &sp.series_per_bearing_n_per_m);
+            gearfe_quoted::number(doc, k[2], secant);
+            gearfe_quoted::number(doc, k[3], t5[1] / secant);
+            let c = cost(sp.series_per_bearing_n_per_m, sp.bearing_n_per_m);
+            gearfe_quoted::number(doc, k[4], c);
+        };
+        let tapered = |k: [&str; 3]| {
+            gearfe_quoted::numbers(doc, k[0], &sp.bearing_n_per_m);
+            gearfe_quoted::numbers(doc, k[1], &palmgren_series);
+            gearfe_quoted::number(doc, k[2], cost(palmgren_series, palmgren));
+        };
         match b.spec.name.as_str() {
-            "NJ306" => {
-                gearfe_quoted::numbers(doc, "nj306_fe", &sp.bearing_n_per_m);
-                gearfe_quoted::numbers(doc, "nj306_lpm", &sp.series_per_bearing_n_per_m);
-                gearfe_quoted::number(doc, "nj306_secant", secant);
-                gearfe_quoted::number(doc, "nj306_table5_over_secant", t5[1] / secant);
-                gearfe_quoted::number(
-                    doc,
-                    "nj306_shaft_cost_pct",
-                    cost(sp.series_per_bearing_n_per_m, sp.bearing_n_per_m),
-                );
-            }
-            "NJ308" => {
-                gearfe_quoted::numbers(doc, "nj308_fe", &sp.bearing_n_per_m);
-                gearfe_quoted::numbers(doc, "nj308_lpm", &sp.series_per_bearing_n_per_m);
-                gearfe_quoted::number(doc, "nj308_secant", secant);
-                gearfe_quoted::number(doc, "nj308_table5_over_secant", t5[1] / secant);
-                gearfe_quoted::number(
-                    doc,
-                    "nj308_shaft_cost_pct",
-                    cost(sp.series_per_bearing_n_per_m, sp.bearing_n_per_m),
-                );
-            }
-            "33208" => {
-                gearfe_quoted::numbers(doc, "t33208_fe", &sp.bearing_n_per_m);
-                gearfe_quoted::numbers(doc, "t33208_lpm", &palmgren_series);
-                gearfe_quoted::number(
-                    doc,
-                    "t33208_shaft_cost_pct",
-                    cost(palmgren_series, palmgren),
-                );
-            }
-            "33210" => {
-                gearfe_quoted::numbers(doc, "t33210_fe", &sp.bearing_n_per_m);
-                gearfe_quoted::numbers(doc, "t33210_lpm", &palmgren_series);
-                gearfe_quoted::number(
-                    doc,
-                    "t33210_shaft_cost_pct",
-                    cost(palmgren_series, palmgren),
-                );
-            }
+            "NJ306" => nj([
+                "nj306_fe",
+                "nj306_lpm",
+                "nj306_secant",
+                "nj306_table5_over_secant",
+                "nj306_shaft_cost_pct",
+            ]),
+            "NJ308" => nj([
+                "nj308_fe",
+                "nj308_lpm",
+                "nj308_secant",
+                "nj308_table5_over_secant",
+                "nj308_shaft_cost_pct",
+            ]),
+            "33208" => tapered(["t33208_fe", "t33208_lpm", "t33208_shaft_cost_pct"]),
+            "33210" => tapered(["t33210_fe", "t33210_lpm", "t33210_shaft_cost_pct"]),
             other => panic!("docs/results/table5.md quotes no bearing `{other}`"),
         }
     }

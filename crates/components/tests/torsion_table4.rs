@@ -83,44 +83,37 @@ fn table4_is_stiffer_than_any_layout_with_these_seats() {
             seat.diameter_m * 1e3,
             rigid_body
         );
-        let share = |seg: &str| 100.0 * path.iter().find(|p| p.segment == seg).unwrap().share;
+        // Shares: the body, the bearing seat after the load seat, the bearing seat before the
+        // react seat, the load and the react seat.
+        let ir = s
+            .segments
+            .iter()
+            .position(|x| x.name == s.react_seat)
+            .unwrap();
+        let shares = [
+            "body",
+            &seat.name,
+            &s.segments[ir - 1].name,
+            &s.load_seat,
+            &s.react_seat,
+        ]
+        .map(|seg| 100.0 * path.iter().find(|p| p.segment == seg).unwrap().share);
         let doc = "shaft_torsion";
-        match name {
+        let [shares_key, seat_key, ratio_key] = match name {
             "shaft1" => {
-                gearfe_quoted::numbers(
-                    doc,
-                    "shaft1_shares_pct",
-                    &[
-                        share("body"),
-                        share("nj306_b"),
-                        share("t33208_a"),
-                        share("gear3_seat"),
-                        share("gear1_seat"),
-                    ],
-                );
-                gearfe_quoted::number(doc, "nj306_seat_kt", k_seat);
-                gearfe_quoted::number(doc, "nj306_seat_t4_ratio", t4 / k_seat);
                 gearfe_quoted::number(doc, "shaft1_gear_seats_kt", 1.0 / thirds);
                 gearfe_quoted::number(doc, "shaft1_rigid_body_kt", rigid_body);
+                ["shaft1_shares_pct", "nj306_seat_kt", "nj306_seat_t4_ratio"]
             }
             "shaft2" => {
-                gearfe_quoted::numbers(
-                    doc,
-                    "shaft2_shares_pct",
-                    &[
-                        share("body"),
-                        share("nj308_b"),
-                        share("t33210_a"),
-                        share("gear4_seat"),
-                        share("gear2_seat"),
-                    ],
-                );
-                gearfe_quoted::number(doc, "nj308_seat_kt", k_seat);
-                gearfe_quoted::number(doc, "nj308_seat_t4_ratio", t4 / k_seat);
                 gearfe_quoted::number(doc, "shaft2_table4_gap_mm", gap * 1e3);
+                ["shaft2_shares_pct", "nj308_seat_kt", "nj308_seat_t4_ratio"]
             }
             other => panic!("docs/results/shaft_torsion.md quotes no shaft `{other}`"),
-        }
+        };
+        gearfe_quoted::numbers(doc, shares_key, &shares);
+        gearfe_quoted::number(doc, seat_key, k_seat);
+        gearfe_quoted::number(doc, ratio_key, t4 / k_seat);
     }
     // By hand: G J / L of NJ 306's seat = 76.923e9 · π 0.03⁴/32 / 0.019 = 3.219e5.
     let k = 76.923e9 * std::f64::consts::PI * 0.03f64.powi(4) / 32.0 / 0.019;
