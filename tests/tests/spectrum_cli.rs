@@ -98,28 +98,26 @@ fn spectrum_writes_response_csv_and_plots() {
 #[test]
 fn spectrum_errors_name_the_problem() {
     let dir = scratch("spectrum_err");
-    let out = gearfe()
-        .args([
-            "spectrum",
-            "pipelines/paper_table6.toml",
-            "--stiffness",
-            SYNTH,
-            "--out",
-        ])
-        .arg(&dir)
-        .args(["--crack-depth-m", "0.009"])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let e = String::from_utf8_lossy(&out.stderr);
+    // `gearfe spectrum LPM_FILE [--stiffness SYNTH] --out dir FLAGS…`: exit code and stderr.
+    let fails = |lpm: &str, stiffness: bool, flags: &[&str]| {
+        let mut cmd = gearfe();
+        cmd.args(["spectrum", lpm]);
+        if stiffness {
+            cmd.args(["--stiffness", SYNTH]);
+        }
+        let out = cmd.arg("--out").arg(&dir).args(flags).output().unwrap();
+        let e = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert_eq!(out.status.code(), Some(1), "{flags:?}: {e}");
+        assert!(!e.contains("panicked"), "{flags:?}: {e}");
+        e
+    };
+    let e = fails(
+        "pipelines/paper_table6.toml",
+        true,
+        &["--crack-depth-m", "0.009"],
+    );
     assert!(e.contains("beyond the deepest") && e.contains(SYNTH), "{e}");
-    let out = gearfe()
-        .args(["spectrum", "pipelines/single_stage.toml", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let e = String::from_utf8_lossy(&out.stderr);
+    let e = fails("pipelines/single_stage.toml", false, &[]);
     assert!(e.contains("[response]"), "{e}");
     // Flags go through the same checks as the LPM file (they panicked, issue 17 item 7).
     for (flags, says) in [
@@ -134,24 +132,8 @@ fn spectrum_errors_name_the_problem() {
             "--bench-seconds",
         ),
     ] {
-        let out = gearfe()
-            .args([
-                "spectrum",
-                "pipelines/paper_table6.toml",
-                "--stiffness",
-                SYNTH,
-                "--out",
-            ])
-            .arg(&dir)
-            .args(flags)
-            .output()
-            .unwrap();
-        let e = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(1), "{flags:?}: {e}");
-        assert!(
-            e.contains(says) && !e.contains("panicked"),
-            "{flags:?}: {e}"
-        );
+        let e = fails("pipelines/paper_table6.toml", true, flags);
+        assert!(e.contains(says), "{flags:?}: {e}");
     }
 }
 

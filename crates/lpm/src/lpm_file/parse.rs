@@ -166,6 +166,12 @@ impl Ctx<'_> {
         let x = *v.get_ref();
         if (min..=max).contains(&x) {
             Ok(x as u32)
+        } else if max == u32::MAX as i64 {
+            self.err(
+                v.span(),
+                field,
+                format!("must be an integer ≥ {min}, got {x}"),
+            )
         } else {
             self.err(
                 v.span(),
@@ -234,17 +240,9 @@ impl Ctx<'_> {
         }
     }
 
+    /// A count ≥ `min` that fits a `u32`.
     pub(super) fn count(&self, v: &Spanned<i64>, field: &str, min: i64) -> Result<u32, LpmError> {
-        let x = *v.get_ref();
-        if x >= min && x <= u32::MAX as i64 {
-            Ok(x as u32)
-        } else {
-            self.err(
-                v.span(),
-                field,
-                format!("must be an integer ≥ {min}, got {x}"),
-            )
-        }
+        self.count_in(v, field, min, u32::MAX as i64)
     }
 
     pub(super) fn unique(

@@ -3,7 +3,7 @@
 //! `K = Dᵀ diag(k) D` (one row `v_sᵀ` of `D` per spring) and `M` is diagonal, so with
 //! `G = M^{-1/2} Dᵀ diag(√k)` the eigenproblem `K q = ω² M q` is `G Gᵀ u = ω² u`,
 //! `q = M^{-1/2} u`: the ω are the singular values of `G`, computed by one-sided Jacobi to high
-//! relative accuracy whatever the spread of the stiffnesses ([`super::jacobi`]).
+//! relative accuracy whatever the spread of the stiffnesses (module `jacobi`).
 //!
 //! The rigid-body modes are the null space of `D`, which depends on the model's topology and
 //! geometry (directions, lever arms) only, not on any stiffness value. Their number is the rank
