@@ -237,8 +237,22 @@ impl ComponentsFile {
                 format!("must lie in (-1, 0.5), got {nu}"),
             ));
         }
-        for s in &self.shafts {
+        for (i, s) in self.shafts.iter().enumerate() {
+            if self.shafts[..i].iter().any(|o| o.name == s.name) {
+                return Err(ComponentsError::input(
+                    format!("{file}: shafts.name"),
+                    format!("`{}` is used twice", s.name),
+                ));
+            }
             s.check(&format!("{file}: shafts.{}", s.name))?;
+        }
+        for (i, b) in self.bearings.iter().enumerate() {
+            if self.bearings[..i].iter().any(|o| o.name == b.name) {
+                return Err(ComponentsError::input(
+                    format!("{file}: bearings.name"),
+                    format!("`{}` is used twice", b.name),
+                ));
+            }
         }
         for b in &self.bearings {
             let what = format!("{file}: bearings.{}", b.name);

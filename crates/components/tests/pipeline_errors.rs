@@ -105,3 +105,21 @@ fn errors_name_file_and_field() {
         assert!(e.contains(needle), "expected '{needle}' in: {e}");
     }
 }
+
+/// Two shafts or two bearings of one name were reported only through their consequences
+/// (issue 17 item 6): one of them silently stood for both in the stiffness file.
+#[test]
+fn a_name_used_twice_is_an_error() {
+    let shaft = &GOOD[GOOD.find("[[shafts]]").unwrap()..GOOD.find("[[bearings]]").unwrap()];
+    let e = err(&format!("{GOOD}\n{shaft}"));
+    assert!(
+        e.contains("f.toml: shafts.name") && e.contains("`s` is used twice"),
+        "{e}"
+    );
+    let bearing = &GOOD[GOOD.find("[[bearings]]").unwrap()..];
+    let e = err(&format!("{GOOD}\n{bearing}"));
+    assert!(
+        e.contains("f.toml: bearings.name") && e.contains("`NJ306` is used twice"),
+        "{e}"
+    );
+}

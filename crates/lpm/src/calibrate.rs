@@ -175,6 +175,29 @@ pub fn calibrate(
     let measured: Vec<usize> = (0..measured_hz.len())
         .filter(|&i| measured_hz[i] > 0.0)
         .collect();
+    if let Some((i, f)) = measured_hz
+        .iter()
+        .enumerate()
+        .find(|(_, f)| !(f.is_finite() && **f >= 0.0))
+    {
+        return Err(LpmError::Request(format!(
+            "measured frequency {i} is {f} Hz: expected finite and ≥ 0 (0 = not measured)"
+        )));
+    }
+    if pairing == Pairing::Order {
+        // Pairing by order puts the i-th measured frequency on the i-th mode: an unsorted list
+        // would fit modes to the wrong measurements.
+        if let Some(w) = measured
+            .windows(2)
+            .find(|w| measured_hz[w[1]] < measured_hz[w[0]])
+        {
+            return Err(LpmError::Request(format!(
+                "measured frequencies not ascending: entry {} ({} Hz) after entry {} ({} Hz); \
+                 pairing by order needs them sorted (or pair by MAC)",
+                w[1], measured_hz[w[1]], w[0], measured_hz[w[0]]
+            )));
+        }
+    }
     if measured.is_empty() || cols.is_empty() {
         return Err(LpmError::Numeric(
             "nothing to fit: need parameters and positive measured frequencies".into(),

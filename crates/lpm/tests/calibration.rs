@@ -166,3 +166,25 @@ fn campbell_lines_and_crossings() {
     }
     assert!(!c.crossings.is_empty());
 }
+
+/// Pairing by order with an unsorted list fitted stiffnesses 13 orders of magnitude off with
+/// exit 0 (issue 17 item 6); a NaN measurement was silently ignored.
+#[test]
+fn measured_lists_that_cannot_be_paired_are_refused() {
+    let p = paper();
+    let model = p.build().unwrap();
+    let mut f = p.references["tested"].frequencies_hz.clone();
+    f.swap(3, 4);
+    let params = vec!["stage2".to_string()];
+    let e = calibrate(&model, &params, &f, Pairing::Order, 1e-3)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not ascending") && e.contains("entry 4"), "{e}");
+    // MAC pairing does not need the order.
+    assert!(calibrate(&model, &params, &f, Pairing::Mac, 1e-3).is_ok());
+    f[5] = f64::NAN;
+    let e = calibrate(&model, &params, &f, Pairing::Mac, 1e-3)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("measured frequency 5 is NaN Hz"), "{e}");
+}

@@ -90,7 +90,7 @@ fn stiffness_file_errors() {
             "strictly increasing",
         ),
         (
-            r#"{"schema_version":1,"gear_meshes":{"stage1":{"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,1],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]},"cracked":[{"crack_depth_m":0.001,"cracked_tooth":0,"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,2],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]}}]}}}"#,
+            r#"{"schema_version":1,"gear_meshes":{"stage1":{"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,180],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]},"cracked":[{"crack_depth_m":0.001,"cracked_tooth":0,"mean_n_per_m":1.0,"curve":{"pinion_angle_deg":[0,181],"k_n_per_m":[1,2],"pairs_in_contact":[1,1]}}]}}}"#,
             "cracked[0].curve.pinion_angle_deg: expected the healthy curve's angles",
         ),
         (

@@ -108,6 +108,31 @@ impl Checker<'_> {
                 "expected strictly increasing angles".into(),
             ));
         }
+        // One pinion revolution, sampled all round: the LPM interpolates periodically, so a gap
+        // (a curve over part of the revolution) would be read as a ramp across it.
+        let (first, last) = (c.pinion_angle_deg[0], c.pinion_angle_deg[n - 1]);
+        if n < 2 || first < 0.0 || last >= 360.0 {
+            return Err(self.err(
+                &format!("{at}.pinion_angle_deg"),
+                format!(
+                    "expected two or more samples of one revolution in [0, 360) deg, got {n} from {first} to {last}"
+                ),
+            ));
+        }
+        let step = c
+            .pinion_angle_deg
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(0.0, f64::max);
+        let wrap = 360.0 - (last - first);
+        if wrap > 2.0 * step + 1e-9 {
+            return Err(self.err(
+                &format!("{at}.pinion_angle_deg"),
+                format!(
+                    "the samples cover {first}..{last} deg: the {wrap} deg from the last back to the first is more than twice the largest step ({step} deg); expected one whole pinion revolution"
+                ),
+            ));
+        }
         for (i, &k) in c.k_n_per_m.iter().enumerate() {
             self.positive(&format!("{at}.k_n_per_m[{i}]"), k)?;
         }
@@ -213,6 +238,18 @@ pub fn check(s: &StiffnessFile, file: &str) -> Result<(), StiffnessError> {
             for (j, cr) in l.cracked.iter().enumerate() {
                 let w = format!("{at}.cracked[{j}]");
                 c.non_negative(&format!("{w}.crack_depth_m"), cr.crack_depth_m)?;
+                if let Some(i) = l.cracked[..j]
+                    .iter()
+                    .position(|o| o.crack_depth_m == cr.crack_depth_m)
+                {
+                    return Err(c.err(
+                        &format!("{w}.crack_depth_m"),
+                        format!(
+                            "{} m is the depth of {at}.cracked[{i}] too: one entry per depth",
+                            cr.crack_depth_m
+                        ),
+                    ));
+                }
                 c.positive(&format!("{w}.mean_n_per_m"), cr.mean_n_per_m)?;
                 c.curve(&format!("{w}.curve"), &cr.curve)?;
                 if let Some(h) = &l.curve {

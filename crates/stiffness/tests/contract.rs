@@ -394,3 +394,57 @@ fn the_load_case_is_the_only_one_or_the_one_at_the_torque() {
         1.5e6
     );
 }
+
+/// A curve is one whole pinion revolution and a crack depth has one entry (issue 17 item 6: a
+/// curve over 36° was interpolated as a ramp across the other 324°, a one-point curve and a
+/// repeated depth were accepted).
+#[test]
+fn a_curve_is_one_whole_revolution_and_a_depth_one_entry() {
+    let curve = |angles: Vec<f64>| {
+        let n = angles.len();
+        MeshCurve {
+            pinion_angle_deg: angles,
+            k_n_per_m: vec![3e8; n],
+            pairs_in_contact: vec![1; n],
+            tooth_pairs: Vec::new(),
+        }
+    };
+    let with = |c: MeshCurve| {
+        let mut s = sample();
+        s.gear_meshes.get_mut("stage2").unwrap().load_cases[0].curve = Some(c);
+        s
+    };
+    let path = tmp("coverage");
+    let whole: Vec<f64> = (0..36).map(|i| 10.0 * f64::from(i)).collect();
+    write(&path, &with(curve(whole))).unwrap();
+    for (angles, says) in [
+        (
+            (0..10).map(|i| 4.0 * f64::from(i)).collect(),
+            "the samples cover 0..36 deg",
+        ),
+        (vec![0.0], "two or more samples"),
+        (vec![-5.0, 180.0], "in [0, 360)"),
+        (vec![0.0, 360.0], "in [0, 360)"),
+    ] {
+        let e = write(&path, &with(curve(angles))).unwrap_err().to_string();
+        assert!(
+            e.contains("gear_meshes.stage2.load_cases[0].curve.pinion_angle_deg")
+                && e.contains(says),
+            "{e}"
+        );
+    }
+    let mut s = with(curve(vec![0.0, 180.0]));
+    let cracked = CrackedMesh {
+        crack_depth_m: 0.001,
+        cracked_tooth: 0,
+        mean_n_per_m: 2.9e8,
+        curve: curve(vec![0.0, 180.0]),
+        fe: None,
+    };
+    s.gear_meshes.get_mut("stage2").unwrap().load_cases[0].cracked = vec![cracked.clone(), cracked];
+    let e = write(&path, &s).unwrap_err().to_string();
+    assert!(
+        e.contains("cracked[1].crack_depth_m") && e.contains("cracked[0] too"),
+        "{e}"
+    );
+}

@@ -142,16 +142,25 @@ impl GearFile {
     /// Parses the TOML text and fills in the defaults (`label` names the file in errors).
     pub fn from_toml(text: &str, label: &str) -> Result<GearFile> {
         let file: defaults::DefaultsFile =
-            toml::from_str(text).map_err(|e| GeometryError::LpmFile {
+            toml::from_str(text).map_err(|e| GeometryError::PartFile {
                 path: label.to_string(),
                 reason: e.to_string(),
             })?;
-        file.expand(label)
+        let file = file.expand(label)?;
+        for (i, st) in file.stage.iter().enumerate() {
+            if file.stage[..i].iter().any(|o| o.name == st.name) {
+                return Err(GeometryError::Infeasible(format!(
+                    "{label}: [[stage]] name `{}` is used twice",
+                    st.name
+                )));
+            }
+        }
+        Ok(file)
     }
 
     /// Reads and parses a file.
     pub fn load(path: &Path) -> Result<GearFile> {
-        let text = std::fs::read_to_string(path).map_err(|e| GeometryError::LpmFile {
+        let text = std::fs::read_to_string(path).map_err(|e| GeometryError::PartFile {
             path: path.display().to_string(),
             reason: e.to_string(),
         })?;
@@ -406,7 +415,7 @@ pub fn mesh_with_gmsh(
 /// files written.
 pub fn generate(config: &Path, out_dir: &Path, run: bool) -> Result<Vec<PathBuf>> {
     let p = GearFile::load(config)?;
-    let io = |e: std::io::Error, f: &Path| GeometryError::LpmFile {
+    let io = |e: std::io::Error, f: &Path| GeometryError::PartFile {
         path: f.display().to_string(),
         reason: e.to_string(),
     };

@@ -179,7 +179,7 @@ pub(super) struct DefaultsFile {
 impl DefaultsFile {
     /// The file with every default filled in; `label` names the file in errors.
     pub(super) fn expand(self, label: &str) -> Result<GearFile> {
-        let bad = |reason: String| GeometryError::LpmFile {
+        let bad = |reason: String| GeometryError::PartFile {
             path: label.to_string(),
             reason,
         };

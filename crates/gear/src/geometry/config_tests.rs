@@ -278,6 +278,15 @@ fn gear_file_errors_name_the_field() {
     let mut m = p.mesh[0].clone();
     m.dim = 4;
     assert!(p.geo(&m).unwrap_err().to_string().contains("mesh.dim"));
+    // Two stages of one name (issue 17 item 6).
+    let twice = text.replacen("name = \"stage2\"", "name = \"stage1\"", 1);
+    let e = GearFile::from_toml(&twice, "rig.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("rig.toml") && e.contains("`stage1` is used twice"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -21,7 +21,7 @@ pub enum GeometryError {
     Infeasible(String),
     /// A part file (TOML) that cannot be read or parsed.
     #[error("{path}: {reason}")]
-    LpmFile {
+    PartFile {
         /// File path.
         path: String,
         /// Parser or I/O message.
