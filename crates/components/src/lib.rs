@@ -7,12 +7,15 @@
 //!   beam-theory references (Σ T L/(G J), a stepped Timoshenko beam).
 //! - [`bearing`]: Hertz line contact (Johnson) and the Palmgren / Harris load distribution over
 //!   discrete rollers with clearance (secant and tangent radial stiffness).
+//! - [`meshes`]: every mesh generated from the components file is fresh (made from the `.geo`
+//!   the file gives now), made with gmsh or refused with the fix.
 //! - [`output`]: the shaft and bearing entries of `stiffness.json` (schema_version 1).
 //! - [`run`]: one call running all of it for a components file (for the CLI).
 
 pub mod bearing;
 pub mod components_file;
 pub mod error;
+pub mod meshes;
 pub mod output;
 pub mod run;
 pub mod shaft;

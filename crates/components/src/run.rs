@@ -4,15 +4,21 @@
 //! reaction in series with the shaft's bending and the housing), as `stiffness.json` entries
 //! and a full report.
 
-use crate::bearing::fe::{fe_bearing, FeBearing};
+use crate::bearing::fe::{fe_bearing_with, mesh_paths, meshing as fe_meshing, FeBearing};
+use crate::bearing::geo::bearing_geo;
+use crate::bearing::phases;
 use crate::bearing::{analytical_models, ModelCurves};
 use crate::components_file::{BearingSpec, ComponentsFile};
 use crate::error::ComponentsError;
+use crate::meshes::{ensure_mesh, geo_of, Meshing};
 use crate::output::{shaft_entry, Entries};
 use crate::shaft::bending::ShaftBending;
-use crate::shaft::fe::shaft_fe;
-use crate::shaft::torsion::{read_mesh, ShaftTorsion};
+use crate::shaft::fe::{shaft_fe, shaft_mesh};
+use crate::shaft::geo::shaft_geo;
+use crate::shaft::torsion::ShaftTorsion;
 use crate::support::{support, Support};
+use gearfe_msh::fresh::{Ensured, MeshState};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// One bearing type: its models' curves and its support spring.
@@ -145,15 +151,51 @@ impl ComponentsRun {
     }
 }
 
+/// Makes every mesh the run of `c` reads fresh ([`crate::meshes`]): each shaft's mesh and, for
+/// each bearing with an FE model, its two phase meshes. Returns the meshes made, each with the
+/// state it was in (empty when all were fresh).
+pub fn ensure_meshes(
+    c: &ComponentsFile,
+    meshing: &Meshing,
+) -> Result<Vec<(PathBuf, MeshState)>, ComponentsError> {
+    let mut made = Vec::new();
+    let mut note = |msh: PathBuf, e: Ensured| {
+        if let Ensured::Regenerated(state) = e {
+            made.push((msh, state));
+        }
+    };
+    for s in &c.shafts {
+        let msh = c.path(&s.mesh);
+        let e = ensure_mesh(meshing, &msh, &geo_of(&msh), &shaft_geo(s), 3)?;
+        note(msh, e);
+    }
+    for b in &c.bearings {
+        for (name, phi) in phases(b) {
+            if let (Some((msh, geo)), Some(m)) = (mesh_paths(c, b, name), fe_meshing(b, phi)) {
+                let e = ensure_mesh(meshing, &msh, &geo, &bearing_geo(b, &m), 2)?;
+                note(msh, e);
+            }
+        }
+    }
+    Ok(made)
+}
+
 /// Runs the shafts (torsion at all positions and bending at the gear seats) and the bearings of
-/// `c`, and combines each bearing with its shaft's bending into the LPM's support spring.
+/// `c`, and combines each bearing with its shaft's bending into the LPM's support spring; a
+/// missing or stale mesh is made with the gmsh on PATH ([`run_with`]).
 pub fn run(c: &ComponentsFile) -> Result<ComponentsRun, ComponentsError> {
+    run_with(c, &Meshing::in_dir(&c.dir))
+}
+
+/// [`run`], every mesh it reads made fresh by `meshing` first ([`crate::meshes`]: a mesh is
+/// used only when it is made from the geometry the components file gives now).
+pub fn run_with(c: &ComponentsFile, meshing: &Meshing) -> Result<ComponentsRun, ComponentsError> {
     let mut shafts = Vec::new();
     let mut bending = Vec::new();
     let mut timings_s = Vec::new();
     for s in &c.shafts {
         let t0 = Instant::now();
-        let mesh = read_mesh(&c.path(&s.mesh))?;
+        let mesh = shaft_mesh(c, s, meshing)?;
         let r = shaft_fe(s, &mesh, &c.material)?;
         shafts.push(r.torsion);
         bending.push(r.bending);
@@ -165,7 +207,7 @@ pub fn run(c: &ComponentsFile) -> Result<ComponentsRun, ComponentsError> {
         let mut run = BearingRun {
             spec: b.clone(),
             analytical: analytical_models(b)?,
-            fe: fe_bearing(c, b)?,
+            fe: fe_bearing_with(c, b, meshing)?,
             support: None,
         };
         if let Some(sp) = &b.support {

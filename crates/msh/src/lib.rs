@@ -10,6 +10,8 @@
 //!   fields.
 //! - [`ordering`]: node-numbering diagrams and the gmsh → VTK permutations.
 //! - [`gmsh`]: runs gmsh on a `.geo` (the workspace's one place that starts it).
+//! - [`fresh`]: is a mesh still made from the `.geo` its part file gives now; remakes it or
+//!   says how to fix it.
 //!
 //! ```no_run
 //! let mesh = gearfe_msh::read(std::path::Path::new("box.msh"))?;
@@ -21,6 +23,7 @@ mod builder;
 mod cursor;
 pub mod error;
 mod field;
+pub mod fresh;
 pub mod gmsh;
 pub mod mesh;
 pub mod ordering;

@@ -18,9 +18,9 @@
 //! ([`RollerContact`]) for the check against the 2-D line-contact law
 //! ([`super::hertz::roller_stack`], `tests/bearing_fe.rs`).
 //!
-//! The meshes are committed; each `.msh` is only used when the `.geo` beside it equals what
-//! [`super::geo::bearing_geo`] writes for the components file now, else it is regenerated with gmsh
-//! (or the run stops, saying how to fix it).
+//! Each `.msh` is only used when the `.geo` beside it equals what [`super::geo::bearing_geo`]
+//! writes for the components file now, else it is regenerated with gmsh (or the run stops,
+//! saying how to fix it): [`crate::meshes`], as for the shafts.
 
 use super::distribution::VecPoint;
 use super::geo::{bearing_geo, section, BearingMeshing};
@@ -28,11 +28,12 @@ use super::outline::Outline;
 use super::{load_sets, phase_curve, phases, ModelCurves};
 use crate::components_file::{BearingSpec, ComponentsFile};
 use crate::error::ComponentsError;
+use crate::meshes::{ensure_mesh, Meshing};
 use gearfe_fem::contact::{solve_contact_floating, ContactPair, ContactSettings, FloatingBody};
 use gearfe_fem::{assemble, factorize, Analysis, CouplingKind, LoadCase, Model};
 use gearfe_msh::Mesh;
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// What one mesh of the FE model was.
 #[derive(Clone, Debug, Serialize)]
@@ -114,37 +115,6 @@ pub fn mesh_paths(c: &ComponentsFile, b: &BearingSpec, phase: &str) -> Option<(P
     })
 }
 
-/// Makes sure the mesh of a phase is what the components file describes (see the module doc).
-fn fresh_mesh(msh: &Path, geo: &Path, text: &str) -> Result<(), ComponentsError> {
-    let same = std::fs::read_to_string(geo).is_ok_and(|t| t == text);
-    if same && msh.is_file() {
-        return Ok(());
-    }
-    let why = if msh.is_file() {
-        format!(
-            "{} is stale: {} differs from what components.toml gives now",
-            msh.display(),
-            geo.display()
-        )
-    } else {
-        format!("{} does not exist", msh.display())
-    };
-    let io = |e: std::io::Error| ComponentsError::Io {
-        path: geo.display().to_string(),
-        message: e.to_string(),
-    };
-    std::fs::write(geo, text).map_err(io)?;
-    gearfe_msh::gmsh::Gmsh::new(gearfe_msh::gmsh::Mode::Mesh { dim: 2, order: 2 })
-        .encoding(gearfe_msh::gmsh::Encoding::Binary)
-        .verbosity(1)
-        .hint(", or revert components.toml to the committed geometry")
-        .run(geo, msh)
-        .map_err(|e| ComponentsError::Mesh {
-            path: msh.display().to_string(),
-            message: format!("{why}, and it could not be made: {e}"),
-        })
-}
-
 /// Hertz half-width (m) of the most loaded roller's inner contact under radial load `f` (N):
 /// Stribeck's Q_max = 5 F / (Z cos α) (clearance-tolerant), line contact of the roller on the
 /// section's inner raceway over the effective length.
@@ -164,10 +134,21 @@ fn half_width(b: &BearingSpec, e: f64, nu: f64, f: f64) -> (f64, f64) {
     lc.map_or((0.0, sec.roller), |l| (l.half_width_m, l.radius_m))
 }
 
-/// Runs the FE model of `b` (both phases) if the components file gives one.
+/// Runs the FE model of `b` (both phases) if the components file gives one, making missing or
+/// stale meshes with the gmsh on PATH ([`fe_bearing_with`]).
 pub fn fe_bearing(
     c: &ComponentsFile,
     b: &BearingSpec,
+) -> Result<Option<FeBearing>, ComponentsError> {
+    let meshing = Meshing::in_dir(&c.dir);
+    fe_bearing_with(c, b, &meshing)
+}
+
+/// [`fe_bearing`] with the meshes kept fresh by `fresh` ([`crate::meshes`]).
+pub fn fe_bearing_with(
+    c: &ComponentsFile,
+    b: &BearingSpec,
+    fresh: &Meshing,
 ) -> Result<Option<FeBearing>, ComponentsError> {
     let Some(fe) = &b.fe else { return Ok(None) };
     let what = format!("bearing '{}' FE", b.name);
@@ -197,7 +178,7 @@ pub fn fe_bearing(
         let t0 = std::time::Instant::now();
         let (msh, geo) = mesh_paths(c, b, name).expect("fe checked");
         let m = meshing(b, phi).expect("fe checked");
-        fresh_mesh(&msh, &geo, &bearing_geo(b, &m))?;
+        ensure_mesh(fresh, &msh, &geo, &bearing_geo(b, &m), 2)?;
         let mesh = gearfe_msh::read(&msh).map_err(|e| ComponentsError::Mesh {
             path: msh.display().to_string(),
             message: e.to_string(),

@@ -5,8 +5,9 @@
 
 use super::bending::{SeatBending, ShaftBending};
 use super::torsion::{supported_model, ShaftTorsion};
-use crate::components_file::{MaterialSpec, SegmentRole, ShaftSpec};
+use crate::components_file::{ComponentsFile, MaterialSpec, SegmentRole, ShaftSpec};
 use crate::error::ComponentsError;
+use crate::meshes::{ensure_mesh, geo_of, Meshing};
 use gearfe_fem::{assemble, factorize, solve, CouplingKind, LoadCase, LoadKind};
 use gearfe_msh::Mesh;
 
@@ -15,6 +16,20 @@ use gearfe_msh::Mesh;
 pub struct ShaftFe {
     pub torsion: ShaftTorsion,
     pub bending: ShaftBending,
+}
+
+/// The mesh of `shaft` (`mesh` of the components file `c`), made fresh first: the `.geo` beside
+/// it must be what [`super::geo::shaft_geo`] gives for the shaft now, else the mesh is made with
+/// gmsh or refused ([`crate::meshes`]).
+pub fn shaft_mesh(
+    c: &ComponentsFile,
+    shaft: &ShaftSpec,
+    meshing: &Meshing,
+) -> Result<Mesh, ComponentsError> {
+    let msh = c.path(&shaft.mesh);
+    let text = super::geo::shaft_geo(shaft);
+    ensure_mesh(meshing, &msh, &geo_of(&msh), &text, 3)?;
+    super::torsion::read_mesh(&msh)
 }
 
 /// Runs the torsion and bending cases of `shaft` on one factorization.

@@ -1,83 +1,73 @@
 //! Is a mesh still made from the geometry the gear file describes now?
 //!
-//! The `.geo` source is a pure function of the gear file ([`GearFile::geo`]), and every `.msh`
-//! is meshed from the `.geo` beside it. So a mesh is *fresh* when its `.msh` exists and the
-//! `.geo` on disk equals what the code writes now; otherwise the geometry (or the code that
-//! writes it) changed since the mesh was made, and using the mesh would give a silently wrong
-//! answer. [`ensure_mesh`] regenerates such a mesh with gmsh where gmsh is installed and says
-//! exactly what to do where it is not; [`ensure_stage_meshes`] does it for every mesh the FE
+//! The gear file's meshes follow the contract of [`gearfe_msh::fresh`]: the `.geo` source is a
+//! pure function of the gear file ([`GearFile::geo`]; one `.geo` serves the refinement levels
+//! and crack depths of a gear), and every `.msh` is meshed from the `.geo` beside it, so a mesh
+//! is *fresh* when its `.msh` exists and the `.geo` on disk equals what the code writes now.
+//! [`ensure_mesh`] regenerates a missing or stale mesh with gmsh where gmsh is installed and
+//! says exactly what to do where it is not; [`ensure_stage_meshes`] does it for every mesh the FE
 //! stiffness of a stage reads (so a new gear file needs no committed meshes).
 
 use super::config::{mesh_with_gmsh, GearFile, MeshConfig};
 use crate::fe::cracked::crack_meshes_for_level;
 use crate::fe::stage::model_mesh;
-use std::path::Path;
+use gearfe_msh::fresh::{ensure, state, Source};
+pub use gearfe_msh::fresh::{Ensured, MeshState};
+use std::path::{Path, PathBuf};
 
-/// State of one mesh of the gear file.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum MeshState {
-    /// The `.msh` exists and its `.geo` equals the generator's output.
-    Fresh,
-    /// The `.msh` file does not exist.
-    Missing,
-    /// The `.geo` beside the `.msh` is missing or differs from the generator's output.
-    Stale,
+const FIX_MISSING: &str = "install gmsh with `apt-get install gmsh` and run again, or make the meshes where gmsh is installed with `gearfe mesh GEAR_FILE` and copy them beside the gear file";
+const FIX_STALE: &str =
+    "install gmsh with `apt-get install gmsh`, or revert the gear file to the committed geometry";
+
+fn source<'a>(geo: &'a Path, text: &'a str) -> Source<'a> {
+    Source {
+        geo,
+        text,
+        part: "the gear file",
+        fix_missing: FIX_MISSING,
+        fix_stale: FIX_STALE,
+    }
 }
 
-/// What [`ensure_mesh`] did.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Ensured {
-    /// The existing mesh is used as it is.
-    Reused,
-    /// The mesh was (re)made with gmsh; the state it was in before.
-    Regenerated(MeshState),
-}
-
-/// The state of mesh `m` of `p`, whose files live in `dir`.
+/// The state of mesh `m` of `p`, whose files live in `dir` ([`gearfe_msh::fresh::state`]).
 pub fn mesh_state(p: &GearFile, dir: &Path, m: &MeshConfig) -> Result<MeshState, String> {
     if !dir.join(&m.msh).is_file() {
         return Ok(MeshState::Missing);
     }
     let want = p.geo(m).map_err(|e| format!("{}: {e}", m.geo))?;
     let geo = dir.join(format!("{}.geo", m.geo));
-    match std::fs::read_to_string(&geo) {
-        Ok(text) if text == want => Ok(MeshState::Fresh),
-        _ => Ok(MeshState::Stale),
-    }
+    Ok(state(&source(&geo, &want), &dir.join(&m.msh)))
 }
 
-/// Makes sure mesh `m` is fresh: a fresh mesh is reused; a missing or stale one is (re)made by
-/// running `gmsh` (the program name or path) on a newly written `.geo`. Without gmsh the error
-/// names the mesh, why it cannot be used, and how to fix it.
+/// Makes sure mesh `m` is fresh ([`gearfe_msh::fresh::ensure`]): a fresh mesh is reused; a
+/// missing or stale one is (re)made by running `gmsh` (the program name or path) on the `.geo`
+/// the gear file gives now, together with every other existing mesh of the gear file made from
+/// the same `.geo` when it is stale. Without gmsh the error names the mesh, why it cannot be
+/// used, and how to fix it.
 pub fn ensure_mesh(
     p: &GearFile,
     dir: &Path,
     m: &MeshConfig,
     gmsh: &str,
 ) -> Result<Ensured, String> {
-    let state = mesh_state(p, dir, m)?;
-    if state == MeshState::Fresh {
-        return Ok(Ensured::Reused);
-    }
-    let msh = dir.join(&m.msh);
-    let why = match state {
-        MeshState::Missing => format!("{} does not exist", msh.display()),
-        _ => format!(
-            "{} is stale: the geometry of the gear file changed since it was made ({}.geo differs from what the gear file gives now)",
-            msh.display(),
-            m.geo
-        ),
-    };
-    let geo = dir.join(format!("{}.geo", m.geo));
     let text = p.geo(m).map_err(|e| format!("{}: {e}", m.geo))?;
-    std::fs::write(&geo, text).map_err(|e| format!("{}: {e}", geo.display()))?;
-    let fix = match state {
-        MeshState::Missing => "install gmsh with `apt-get install gmsh` and run again, or make the meshes where gmsh is installed with `gearfe mesh GEAR_FILE` and copy them beside the gear file",
-        _ => "install gmsh with `apt-get install gmsh`, or revert the gear file to the committed geometry",
+    let geo = dir.join(format!("{}.geo", m.geo));
+    let made_from_geo: Vec<&MeshConfig> = p.mesh.iter().filter(|o| o.geo == m.geo).collect();
+    let siblings: Vec<PathBuf> = made_from_geo.iter().map(|o| dir.join(&o.msh)).collect();
+    let mut make = |msh: &Path, geo: &Path, out: &Path| {
+        let cfg = made_from_geo
+            .iter()
+            .copied()
+            .find(|o| dir.join(&o.msh) == msh)
+            .unwrap_or(m);
+        mesh_with_gmsh(gmsh, geo, out, cfg)
     };
-    mesh_with_gmsh(gmsh, &geo, &msh, m)
-        .map_err(|e| format!("{why}, and it could not be made: {e}\n({fix})"))?;
-    Ok(Ensured::Regenerated(state))
+    ensure(
+        &source(&geo, &text),
+        &dir.join(&m.msh),
+        &siblings,
+        &mut make,
+    )
 }
 
 /// Makes sure every mesh the FE stiffness of `stage` reads at level `refine` is fresh
