@@ -5,8 +5,9 @@
 //! one entry of `stiffness.json` moves each frequency by the sensitivity `modes.json` predicts
 //! (to 1 % of the change: the second-order term of f ∝ √k is ε/4 = 2.5e-4 of it); frequencies
 //! finite and sorted with the rigid mode at 0 Hz; the report written; the cache hits on the
-//! second run (same bytes) and misses for the part whose mesh changed (only that part); a gear
-//! geometry changed without gmsh is refused with the reason. gmsh is not needed.
+//! second run (same bytes) and misses for the part whose mesh changed (only that part) or whose
+//! own `stiffness.json` was truncated (its SHA-256 is in `cache.json`); a gear geometry or a
+//! shaft diameter changed without gmsh is refused with the reason. gmsh is not needed.
 
 use gearfe_e2e::{gearfe, root, run_ok, scratch};
 use std::path::{Path, PathBuf};
@@ -55,6 +56,11 @@ fn frequencies(modes: &serde_json::Value) -> Vec<f64> {
 }
 
 fn run(rig: &Path, out: &Path) -> String {
+    run_with_progress(rig, out).0
+}
+
+/// Standard output and the progress output (standard error) of a coarse run.
+fn run_with_progress(rig: &Path, out: &Path) -> (String, String) {
     let o = run_ok(
         gearfe()
             .arg("run")
@@ -62,7 +68,10 @@ fn run(rig: &Path, out: &Path) -> String {
             .args(["--level", "coarse", "--out"])
             .arg(out),
     );
-    String::from_utf8_lossy(&o.stdout).to_string()
+    (
+        String::from_utf8_lossy(&o.stdout).to_string(),
+        String::from_utf8_lossy(&o.stderr).to_string(),
+    )
 }
 
 #[test]
@@ -206,6 +215,40 @@ fn run_chain_cache_and_sensitivity() {
         .unwrap();
     assert_eq!(k3, k, "the same mesh content gives the same stiffness");
 
+    // A part's own output truncated behind the cache's back (inputs unchanged): its SHA-256 in
+    // cache.json no longer matches, so that part is recomputed, saying why, to the same
+    // stiffness curve (the file differs only in its timings).
+    let part = out.join("stiffness/stage1/stiffness.json");
+    let written = std::fs::read(&part).unwrap();
+    let curve = |v: serde_json::Value| {
+        let c = &v["gear_meshes"]["stage1"]["load_cases"][0];
+        [
+            "load_n",
+            "mean_n_per_m",
+            "max_n_per_m",
+            "min_n_per_m",
+            "curve",
+        ]
+        .map(|k| c[k].clone())
+    };
+    let before = curve(json(&part));
+    assert!(before[1].as_f64().unwrap() > 0.0);
+    std::fs::write(&part, &written[..written.len() / 2]).unwrap();
+    let (s4, e4) = run_with_progress(&rig, &out);
+    assert!(s4.contains("stiffness of stage1: computed"), "{s4}");
+    assert!(s4.contains("stiffness of stage2: cached"), "{s4}");
+    assert!(
+        s4.contains("stiffness of shafts and bearings: cached"),
+        "{s4}"
+    );
+    assert!(
+        e4.contains("stage1: inputs unchanged but ")
+            && e4.contains("stiffness/stage1/stiffness.json changed since it was written")
+            && e4.contains("recomputing"),
+        "{e4}"
+    );
+    assert_eq!(curve(json(&part)), before);
+
     // The gear geometry changed, gmsh absent: refused, with the reason and the fix.
     let gears = dir.join("meshes/gears/rig_gears.toml");
     let g = std::fs::read_to_string(&gears).unwrap();
@@ -233,6 +276,39 @@ fn run_chain_cache_and_sensitivity() {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     for needle in ["z17_whole_2d_coarse.msh is stale", "apt-get install gmsh"] {
+        assert!(err.contains(needle), "`{err}` lacks `{needle}`");
+    }
+
+    // The gear file back, shaft1's body 40 → 30 mm in the components file, gmsh absent: the
+    // shaft mesh is stale and refused before any FE, naming the mesh, the file and the fix.
+    std::fs::write(&gears, g).unwrap();
+    let components = dir.join("pipelines/components.toml");
+    let c = std::fs::read_to_string(&components).unwrap();
+    let body = "name = \"body\", role = \"plain\", length_m = 0.200, diameter_m = 0.040";
+    assert_eq!(
+        c.matches(body).count(),
+        1,
+        "the test's edit must apply once"
+    );
+    std::fs::write(
+        &components,
+        c.replacen(body, &body.replace("0.040", "0.030"), 1),
+    )
+    .unwrap();
+    let o = gearfe()
+        .arg("run")
+        .arg(&no_gmsh)
+        .args(["--level", "coarse", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    for needle in [
+        components.display().to_string().as_str(),
+        "shaft1.msh is stale: the geometry of the components file changed",
+        "revert the components file to the committed geometry",
+    ] {
         assert!(err.contains(needle), "`{err}` lacks `{needle}`");
     }
 }

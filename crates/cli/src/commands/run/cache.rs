@@ -8,7 +8,10 @@
 //! the parsed part file, not by scanning its text). Hashing more than is needed can only cost
 //! a recomputation, never a stale result. The key and the per-file hashes (the provenance
 //! of the stiffnesses) are written to `cache.json` in the part's folder, last, so an
-//! interrupted run leaves no valid key.
+//! interrupted run leaves no valid key. With them go the SHA-256 of each output the part wrote
+//! (its `stiffness.json`, …): a cached part is reused only when every output is still the file
+//! it wrote ([`check_outputs`]), so a deleted, truncated or hand-edited result is recomputed,
+//! never served.
 
 use sha2::{Digest, Sha256};
 use std::collections::BTreeSet;
@@ -92,17 +95,66 @@ pub fn cache_key(files: &[PathBuf], dirs: &[PathBuf], settings: &str) -> Result<
     })
 }
 
-/// The key stored in `dir/cache.json`, if any and readable.
-pub fn stored_key(dir: &Path) -> Option<CacheKey> {
+/// What `cache.json` holds: the key and the outputs the part wrote with it.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Stored {
+    #[serde(flatten)]
+    pub key: CacheKey,
+    /// Each output file (its name in the part's folder) and its SHA-256 as written.
+    pub outputs: Vec<Input>,
+}
+
+/// What `dir/cache.json` holds, if it is there and complete (a file without `outputs` is not a
+/// valid record: the part is recomputed).
+pub fn stored(dir: &Path) -> Option<Stored> {
     let text = std::fs::read_to_string(dir.join("cache.json")).ok()?;
     serde_json::from_str(&text).ok()
 }
 
-/// Writes `dir/cache.json` (after every result of the run is written).
-pub fn store_key(dir: &Path, key: &CacheKey) -> Result<(), String> {
+/// Writes `dir/cache.json` with `key` and the SHA-256 of each of `outputs` (files in `dir`),
+/// after every result of the run is written.
+pub fn store_key(dir: &Path, key: &CacheKey, outputs: &[&str]) -> Result<(), String> {
+    let outputs = outputs
+        .iter()
+        .map(|f| {
+            Ok(Input {
+                file: f.to_string(),
+                sha256: sha256_file(&dir.join(f))?,
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let record = Stored {
+        key: key.clone(),
+        outputs,
+    };
     let path = dir.join("cache.json");
-    let text = serde_json::to_string_pretty(key).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string_pretty(&record).map_err(|e| e.to_string())?;
     std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Whether every file of `outputs` in `dir` is still what the part wrote (`record`): `Err`
+/// says which is not and why (missing, not recorded, or its SHA-256 differs: truncated or
+/// edited since).
+pub fn check_outputs(dir: &Path, record: &Stored, outputs: &[&str]) -> Result<(), String> {
+    for f in outputs {
+        let path = dir.join(f);
+        if !path.is_file() {
+            return Err(format!("{} is missing", path.display()));
+        }
+        let Some(want) = record.outputs.iter().find(|o| o.file == *f) else {
+            return Err(format!("{} has no SHA-256 in cache.json", path.display()));
+        };
+        let got = sha256_file(&path)?;
+        if got != want.sha256 {
+            return Err(format!(
+                "{} changed since it was written (SHA-256 {}… instead of {}… in cache.json: truncated or edited)",
+                path.display(),
+                &got[..12],
+                &want.sha256[..want.sha256.len().min(12)]
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Removes `dir/cache.json` before a recomputation, so a run that fails half-way is not
@@ -171,10 +223,41 @@ mod tests {
         )
         .unwrap();
         assert_ne!(other.key_sha256, k3.key_sha256, "another level");
-        store_key(&d, &k3).unwrap();
-        assert_eq!(stored_key(&d), Some(k3));
+        store_key(&d, &k3, &[]).unwrap();
+        assert_eq!(stored(&d).map(|s| s.key), Some(k3));
         invalidate(&d).unwrap();
-        assert_eq!(stored_key(&d), None);
+        assert_eq!(stored(&d), None);
         invalidate(&d).unwrap();
+    }
+
+    #[test]
+    fn an_output_changed_after_it_was_stored_is_found() {
+        let d = scratch("outputs");
+        std::fs::write(d.join("a.toml"), "x = 1").unwrap();
+        let key = cache_key(&[d.join("a.toml")], &[], "s").unwrap();
+        std::fs::write(d.join("stiffness.json"), "{\"k\": 1.0}").unwrap();
+        store_key(&d, &key, &["stiffness.json"]).unwrap();
+        let rec = stored(&d).unwrap();
+        assert_eq!(rec.key, key);
+        assert_eq!(check_outputs(&d, &rec, &["stiffness.json"]), Ok(()));
+        let other = check_outputs(&d, &rec, &["components.json"]).unwrap_err();
+        assert!(other.ends_with("components.json is missing"), "{other}");
+        std::fs::write(d.join("components.json"), "{}").unwrap();
+        let other = check_outputs(&d, &rec, &["components.json"]).unwrap_err();
+        assert!(other.contains("has no SHA-256 in cache.json"), "{other}");
+        for (what, text) in [("truncated", "{\"k\": 1"), ("edited", "{\"k\": 2.0}")] {
+            std::fs::write(d.join("stiffness.json"), text).unwrap();
+            let e = check_outputs(&d, &rec, &["stiffness.json"]).unwrap_err();
+            assert!(
+                e.contains("stiffness.json changed since it was written"),
+                "{what}: {e}"
+            );
+        }
+        std::fs::remove_file(d.join("stiffness.json")).unwrap();
+        let e = check_outputs(&d, &rec, &["stiffness.json"]).unwrap_err();
+        assert!(e.ends_with("stiffness.json is missing"), "{e}");
+        // A record without outputs (or none at all) is no record.
+        std::fs::write(d.join("cache.json"), serde_json::to_string(&key).unwrap()).unwrap();
+        assert_eq!(stored(&d), None);
     }
 }

@@ -9,7 +9,7 @@
 //! recomputed. `DIR/stiffness.json`, the file the LPM reads, is the typed merge of the parts
 //! (`gearfe_stiffness`; no entry may come from two parts).
 
-use super::cache::{cache_key, invalidate, store_key, stored_key, CacheKey};
+use super::cache::{cache_key, check_outputs, invalidate, store_key, stored, CacheKey};
 use super::rig::Rig;
 use crate::commands::progress::spinner;
 use crate::commands::stiffness::{
@@ -18,6 +18,7 @@ use crate::commands::stiffness::{
 use gearfe_components::bearing::fe::mesh_paths;
 use gearfe_components::bearing::phases;
 use gearfe_components::components_file::ComponentsFile;
+use gearfe_components::meshes::Meshing;
 use gearfe_gear::fe::cracked::crack_meshes_for_level;
 use gearfe_gear::fe::stage::model_mesh;
 use gearfe_lpm::stiffness_file::StiffnessFile;
@@ -70,6 +71,12 @@ fn components_inputs(c: &ComponentsFile) -> Vec<PathBuf> {
     files
 }
 
+/// How the shafts' and bearings' meshes are kept fresh: the rig's gmsh, errors naming the
+/// components file.
+fn components_meshing(rig: &Rig) -> Meshing {
+    Meshing::new(&rig.components_file).gmsh(&rig.gmsh)
+}
+
 /// The cache key of the shafts and bearings: their file and the files of
 /// [`components_inputs`].
 fn components_key(rig: &Rig) -> Result<CacheKey, String> {
@@ -116,7 +123,9 @@ fn read_json(path: &Path) -> Result<serde_json::Value, String> {
 }
 
 /// Runs `compute` into `dir` unless `dir/cache.json` holds `key` and every file of `outputs`
-/// exists; stores the key after a successful computation.
+/// is still the file it recorded ([`check_outputs`]; a missing, truncated or edited output is
+/// recomputed, saying why); stores the key and the outputs' SHA-256 after a successful
+/// computation.
 fn cached(
     name: &str,
     dir: &Path,
@@ -126,9 +135,17 @@ fn cached(
     compute: impl FnOnce() -> Result<(), String>,
 ) -> Result<Part, String> {
     let t = Instant::now();
-    let hit = !force
-        && stored_key(dir).as_ref() == Some(&key)
-        && outputs.iter().all(|f| dir.join(f).is_file());
+    let record = if force { None } else { stored(dir) };
+    let hit = match record.filter(|r| r.key == key) {
+        None => false,
+        Some(r) => match check_outputs(dir, &r, outputs) {
+            Ok(()) => true,
+            Err(why) => {
+                eprintln!("{name}: inputs unchanged but {why}: recomputing");
+                false
+            }
+        },
+    };
     if hit {
         eprintln!(
             "{name}: inputs unchanged (key {}…), reusing {} (--force recomputes)",
@@ -142,7 +159,7 @@ fn cached(
         let r = compute();
         pb.finish_and_clear();
         r?;
-        store_key(dir, &key)?;
+        store_key(dir, &key, outputs)?;
     }
     Ok(Part {
         name: name.to_string(),
@@ -186,6 +203,13 @@ pub fn stiffness(rig: &Rig, out: &Path, force: bool) -> Result<StiffnessRun, Str
         part_files.push(dir.join("stiffness.json"));
     }
     let dir = root.join("components");
+    // Meshes first (as step 2 does for the gears), so the key hashes the meshes the FE reads.
+    let meshing = components_meshing(rig);
+    let made = gearfe_components::run::ensure_meshes(&rig.components_for_level(), &meshing)
+        .map_err(|e| e.to_string())?;
+    for (msh, state) in made {
+        eprintln!("made {} with gmsh (it was {state:?})", msh.display());
+    }
     let key = components_key(rig)?;
     let source = format!("gearfe run: {}", rig.components_file.display());
     parts.push(cached(
@@ -196,7 +220,8 @@ pub fn stiffness(rig: &Rig, out: &Path, force: bool) -> Result<StiffnessRun, Str
         force,
         || {
             let components = rig.components_for_level();
-            let c = gearfe_components::run::run(&components).map_err(|e| e.to_string())?;
+            let c = gearfe_components::run::run_with(&components, &meshing)
+                .map_err(|e| e.to_string())?;
             let part = components_part(&c, &components, &rig.components_file, &source)?;
             gearfe_stiffness::write(&dir.join("stiffness.json"), &part)
                 .map_err(|e| e.to_string())?;
