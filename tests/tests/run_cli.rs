@@ -74,6 +74,19 @@ fn run_with_progress(rig: &Path, out: &Path) -> (String, String) {
     )
 }
 
+/// The error output of a coarse run that must fail.
+fn run_fails(rig: &Path, out: &Path) -> String {
+    let o = gearfe()
+        .arg("run")
+        .arg(rig)
+        .args(["--level", "coarse", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
 #[test]
 fn run_chain_cache_and_sensitivity() {
     let dir = scratch("run_chain");
@@ -266,15 +279,7 @@ fn run_chain_cache_and_sensitivity() {
         rig_text.replace("gmsh = \"gmsh\"", "gmsh = \"/nonexistent/gmsh\""),
     )
     .unwrap();
-    let o = gearfe()
-        .arg("run")
-        .arg(&no_gmsh)
-        .args(["--level", "coarse", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!o.status.success());
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = run_fails(&no_gmsh, &out);
     for needle in ["z17_whole_2d_coarse.msh is stale", "apt-get install gmsh"] {
         assert!(err.contains(needle), "`{err}` lacks `{needle}`");
     }
@@ -295,15 +300,7 @@ fn run_chain_cache_and_sensitivity() {
         c.replacen(body, &body.replace("0.040", "0.030"), 1),
     )
     .unwrap();
-    let o = gearfe()
-        .arg("run")
-        .arg(&no_gmsh)
-        .args(["--level", "coarse", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!o.status.success());
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = run_fails(&no_gmsh, &out);
     for needle in [
         components.display().to_string().as_str(),
         "shaft1.msh is stale: the geometry of the components file changed",

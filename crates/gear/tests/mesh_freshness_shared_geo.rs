@@ -57,6 +57,11 @@ fn a_stale_shared_geo_remakes_every_mesh_made_from_it() {
         mesh("z18_whole_2d_fine.msh"),
     );
     let old_geo = std::fs::read_to_string(d.join("z18_whole_2d.geo")).unwrap();
+    let both_are = |state: MeshState| {
+        for m in [coarse, default] {
+            assert_eq!(mesh_state(&q, &d, m).unwrap(), state, "{}", m.msh);
+        }
+    };
 
     // A gmsh that fails: nothing changes, both meshes stay stale.
     assert!(ensure_mesh(&q, &d, coarse, "false").is_err());
@@ -64,14 +69,7 @@ fn a_stale_shared_geo_remakes_every_mesh_made_from_it() {
         std::fs::read_to_string(d.join("z18_whole_2d.geo")).unwrap(),
         old_geo
     );
-    for m in [coarse, default] {
-        assert_eq!(
-            mesh_state(&q, &d, m).unwrap(),
-            MeshState::Stale,
-            "{}",
-            m.msh
-        );
-    }
+    both_are(MeshState::Stale);
 
     let gmsh = fake_gmsh(&d);
     assert_eq!(
@@ -80,13 +78,8 @@ fn a_stale_shared_geo_remakes_every_mesh_made_from_it() {
     );
     let new_geo = q.geo(coarse).unwrap();
     assert_ne!(new_geo, old_geo);
+    both_are(MeshState::Fresh);
     for m in [coarse, default] {
-        assert_eq!(
-            mesh_state(&q, &d, m).unwrap(),
-            MeshState::Fresh,
-            "{}",
-            m.msh
-        );
         assert_eq!(
             std::fs::read_to_string(d.join(&m.msh)).unwrap(),
             new_geo,
