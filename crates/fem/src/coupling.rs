@@ -53,6 +53,11 @@ impl Model<'_> {
             CouplingKind::Rigid => (0..d as u8).collect(),
             CouplingKind::Distributing => vec![d as u8 - 1],
         };
+        if !point.iter().all(|x| x.is_finite()) {
+            return Err(FemError::Input(format!(
+                "coupling '{name}': the reference point {point:?} m is not made of finite numbers"
+            )));
+        }
         let g = self.group(group, &dims, "a coupling")?;
         let nodes = self.group_nodes(g)?;
         let k = self.refs.len();
@@ -197,8 +202,13 @@ impl Model<'_> {
                 "fix '{name}': cylindrical frames need a 3-D analysis"
             )));
         }
+        if !axis.iter().chain(&point).all(|x| x.is_finite()) {
+            return Err(FemError::Input(format!(
+                "fix '{name}': the axis {axis:?} through {point:?} m is not made of finite numbers"
+            )));
+        }
         let la = norm(axis);
-        if !(la > 0.0) {
+        if la == 0.0 {
             return Err(FemError::Input(format!(
                 "fix '{name}': the axis {axis:?} has zero length"
             )));

@@ -31,13 +31,15 @@ pub enum FemError {
     /// No solid element at all.
     #[error("the mesh has no {expected} elements: nothing to analyse")]
     NoSolidElements { expected: String },
-    /// An inverted or degenerate element.
-    #[error("element {tag} ({kind}) has a non-positive Jacobian determinant {det:.3e} at natural point {xi:?}: it is inverted or degenerate")]
+    /// An inverted, degenerate or non-finite element; `why` names which, with the
+    /// determinant and the natural point.
+    #[error("element {tag} ({kind}) {why}")]
     BadJacobian {
         tag: u64,
         kind: String,
         det: f64,
         xi: [f64; 3],
+        why: String,
     },
     /// A material parameter out of range.
     #[error("material: {0}")]
@@ -54,6 +56,9 @@ pub enum FemError {
     /// A non-positive pivot in the Cholesky factorization.
     #[error("the stiffness matrix is not positive definite: non-positive pivot at {dof} (reduced equation {equation}); look for a mechanism or a part held at one node")]
     NotPositiveDefinite { dof: String, equation: usize },
+    /// A result that is not a finite number (an input beyond what `f64` can carry).
+    #[error("{0}: the result is not a finite number; check that the loads, the material and the mesh's coordinates are in a physical range")]
+    NonFinite(String),
     /// Out of memory or another failure inside the sparse solver.
     #[error("sparse solver: {0}")]
     Solver(String),

@@ -101,7 +101,7 @@ pub fn facet_measure(facet_dim: usize, x: &[[f64; 3]], t: &Tabulated) -> (f64, [
         }
     }
     if facet_dim == 1 {
-        let len = (a[0] * a[0] + a[1] * a[1]).sqrt();
+        let len = norm_of(&a[..2]);
         (len, [a[1] / len, -a[0] / len, 0.0])
     } else {
         let c = cross(a, b);
@@ -124,12 +124,50 @@ pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// Euclidean norm.
+/// Euclidean norm, without overflow or underflow: `sqrt(a·a)` when the sum of squares is a
+/// normal finite number (the common case, bit for bit), else the same norm scaled by the
+/// largest component, `m·sqrt(Σ (a_i/m)²)`, so `[1e-200, 0, 0]` has norm 1e-200 and
+/// `[1e200, 0, 0]` norm 1e200. NaN in, NaN out.
 pub fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
+    norm_of(&a)
+}
+
+/// [`norm`] of a vector of any length.
+pub fn norm_of(a: &[f64]) -> f64 {
+    let s: f64 = a.iter().map(|x| x * x).sum();
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        return s.sqrt();
+    }
+    if a.iter().any(|x| x.is_nan()) {
+        return f64::NAN;
+    }
+    let m = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || m.is_infinite() {
+        return m;
+    }
+    m * a.iter().map(|x| (x / m) * (x / m)).sum::<f64>().sqrt()
 }
 
 /// `a − b`.
 pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The norm neither underflows nor overflows, and is `sqrt(a·a)` bit for bit in range.
+    #[test]
+    fn norm_is_scaled_outside_the_normal_range() {
+        assert_eq!(norm([1e-200, 0.0, 0.0]), 1e-200);
+        assert_eq!(norm([0.0, 1e200, 0.0]), 1e200);
+        assert!((norm([3e-170, 4e-170, 0.0]) / 5e-170 - 1.0).abs() < 1e-15);
+        assert!((norm([3e170, 4e170, 0.0]) / 5e170 - 1.0).abs() < 1e-15);
+        assert_eq!(norm([0.0; 3]), 0.0);
+        assert!(norm([f64::NAN, 1.0, 0.0]).is_nan());
+        assert_eq!(norm([f64::INFINITY, 1.0, 0.0]), f64::INFINITY);
+        let a = [0.3, -1.7, 2.9];
+        assert_eq!(norm(a).to_bits(), dot(a, a).sqrt().to_bits());
+    }
 }

@@ -167,6 +167,7 @@ impl LoadCase {
             }
             LoadKind::Torque { torque, point } => {
                 check(torque, "torque")?;
+                check(point, "axis point")?;
                 let g = model.group(target, &[d as u8 - 1], "a torque load")?;
                 let tn = norm(*torque);
                 if !(tn > 0.0) {
@@ -229,6 +230,7 @@ impl LoadCase {
             }
             LoadKind::PointForce { force, point } => {
                 check(force, "force")?;
+                check(point, "point")?;
                 let n = (0..model.mesh.nodes.len())
                     .filter(|&n| model.active_nodes[n])
                     .min_by(|&a, &b| {

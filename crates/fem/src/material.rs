@@ -93,11 +93,27 @@ impl Material {
     }
 }
 
-/// von Mises equivalent stress of a symmetric stress tensor.
+/// von Mises equivalent stress of a symmetric stress tensor,
+/// `sqrt(½[(σxx−σyy)² + (σyy−σzz)² + (σzz−σxx)²] + 3(σxy² + σyz² + σzx²))`; when the sum
+/// under the root is not a normal finite number it is formed from the tensor scaled by its
+/// largest entry, so it neither underflows nor overflows.
 pub fn von_mises(s: &[[f64; 3]; 3]) -> f64 {
-    let d = (s[0][0] - s[1][1]).powi(2) + (s[1][1] - s[2][2]).powi(2) + (s[2][2] - s[0][0]).powi(2);
-    let t = s[0][1].powi(2) + s[1][2].powi(2) + s[2][0].powi(2);
-    (0.5 * d + 3.0 * t).sqrt()
+    let q = |s: &[[f64; 3]; 3]| {
+        let d =
+            (s[0][0] - s[1][1]).powi(2) + (s[1][1] - s[2][2]).powi(2) + (s[2][2] - s[0][0]).powi(2);
+        let t = s[0][1].powi(2) + s[1][2].powi(2) + s[2][0].powi(2);
+        0.5 * d + 3.0 * t
+    };
+    let v = q(s);
+    if (v.is_finite() && v >= f64::MIN_POSITIVE) || v.is_nan() {
+        return v.sqrt();
+    }
+    let m = s.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    let scaled = s.map(|row| row.map(|x| x / m));
+    m * q(&scaled).sqrt()
 }
 
 #[cfg(test)]

@@ -56,6 +56,10 @@ pub struct Model<'a> {
     pub fixed_groups: Vec<(String, Vec<usize>)>,
 }
 
+/// Largest accepted coordinate (m) of a node, a point or a thickness: beyond any machine,
+/// and small enough that no product of lengths the solver forms can overflow.
+pub const LENGTH_MAX_M: f64 = 1e6;
+
 /// Component names of node DOFs.
 pub const NODE_COMPONENTS: [&str; 3] = ["x", "y", "z"];
 
@@ -120,6 +124,17 @@ impl<'a> Model<'a> {
                     mesh.node_tags[n], mesh.nodes[n][2]
                 )));
             }
+        }
+        if let Some(n) = (0..mesh.nodes.len()).find(|&n| {
+            active_nodes[n]
+                && !mesh.nodes[n]
+                    .iter()
+                    .all(|x| x.is_finite() && x.abs() <= LENGTH_MAX_M)
+        }) {
+            return Err(FemError::Input(format!(
+                "node {} has coordinates {:?} m: expected finite coordinates within ±{LENGTH_MAX_M:e} m",
+                mesh.node_tags[n], mesh.nodes[n]
+            )));
         }
         let orientation = solids
             .par_iter()
@@ -337,20 +352,33 @@ fn element_orientation(mesh: &Mesh, s: usize, d: usize) -> Result<f64, FemError>
     let tol = 1e-12 * h.powi(d as i32);
     for xi in points {
         let det = gradients(d, &x, &tabulate(&re, xi), &mut g);
-        let s = if det > tol {
-            1.0
-        } else if det < -tol {
-            -1.0
-        } else {
-            0.0
+        let bad = |why: String| FemError::BadJacobian {
+            tag: e.tag,
+            kind: e.kind.name(),
+            det,
+            xi,
+            why,
         };
-        if s == 0.0 || (sign != 0.0 && s != sign) || (d == 3 && s < 0.0) || !det.is_finite() {
-            return Err(FemError::BadJacobian {
-                tag: e.tag,
-                kind: e.kind.name(),
-                det,
-                xi,
-            });
+        if !det.is_finite() || !tol.is_finite() {
+            return Err(bad(format!(
+                "has the Jacobian determinant {det} at natural point {xi:?}, which is not a finite number: its node coordinates {x:?} are not finite or too large"
+            )));
+        }
+        if det.abs() <= tol {
+            return Err(bad(format!(
+                "is degenerate: its Jacobian determinant {det:.3e} at natural point {xi:?} is within 1e-12·h^{d} = {tol:.3e} of zero (h = {h:.3e} m, its largest extent), so it has no volume there"
+            )));
+        }
+        let s = det.signum();
+        if d == 3 && s < 0.0 {
+            return Err(bad(format!(
+                "has a non-positive Jacobian determinant {det:.3e} at natural point {xi:?}: it is inverted (its nodes are in the wrong order, or it folds over itself)"
+            )));
+        }
+        if sign != 0.0 && s != sign {
+            return Err(bad(format!(
+                "has a non-positive Jacobian determinant {det:.3e} at natural point {xi:?} where it is positive elsewhere: it folds over itself"
+            )));
         }
         sign = s;
     }

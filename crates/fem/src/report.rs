@@ -142,6 +142,19 @@ pub fn report(
 ) -> Result<StaticReport, crate::FemError> {
     let d = model.dim();
     let nn = model.mesh.nodes.len();
+    if let Some(dof) = u.iter().position(|x| !x.is_finite()) {
+        return Err(crate::FemError::NonFinite(format!(
+            "the displacement at {} is {}",
+            model.dof_name(dof),
+            u[dof]
+        )));
+    }
+    if let Some(n) = vm.iter().position(|x| !x.is_finite()) {
+        return Err(crate::FemError::NonFinite(format!(
+            "the von Mises stress at node {} is {}",
+            model.mesh.node_tags[n], vm[n]
+        )));
+    }
     let ku = post::internal_forces(model, u);
     let mut groups: BTreeMap<String, GroupResult> = BTreeMap::new();
     for l in &case.applied {
@@ -310,7 +323,7 @@ pub fn report(
     };
     let imbalance = fi.max(mi);
     let max_u = (0..nn)
-        .map(|n| (0..d).map(|c| u[n * d + c].powi(2)).sum::<f64>().sqrt())
+        .map(|n| crate::geometry::norm_of(&u[n * d..n * d + d]))
         .fold(0.0, f64::max);
     Ok(StaticReport {
         mesh: mesh_label.into(),

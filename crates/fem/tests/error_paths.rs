@@ -177,3 +177,119 @@ fn non_positive_pivot_in_a_supernodal_factor() {
         "{e}"
     );
 }
+
+/// A node far outside any machine is named with its coordinates, before its elements'
+/// Jacobians (~1e200, or overflowing) could be misreported as "non-positive".
+#[test]
+fn far_node_is_named_by_its_coordinates() {
+    let m = mesh("bad/solver/bad_far_node.msh");
+    let e = err_of(Model::new(&m, Analysis::Solid3d, STEEL, 1.0));
+    assert_eq!(
+        e,
+        "node 1 has coordinates [1e200, 0.0, 0.0] m: expected finite coordinates within ±1e6 m"
+    );
+}
+
+/// A degenerate element says so, with the threshold it fell under; it is not called inverted.
+#[test]
+fn degenerate_element_names_the_cause() {
+    let m = mesh("bad/solver/bad_degenerate_tet.msh");
+    let e = err_of(Model::new(&m, Analysis::Solid3d, STEEL, 1.0));
+    assert!(
+        e.starts_with("element 117 (tet4) is degenerate: its Jacobian determinant")
+            && e.contains("of zero (h = ")
+            && !e.contains("non-positive"),
+        "{e}"
+    );
+    let m = mesh("bad/solver/bad_inverted_tet.msh");
+    let e = err_of(Model::new(&m, Analysis::Solid3d, STEEL, 1.0));
+    assert!(
+        e.contains(": it is inverted (its nodes are in the wrong order"),
+        "{e}"
+    );
+}
+
+/// NaN axes and points are "not finite", not "zero length", and never pick a node.
+#[test]
+fn nan_axis_and_points_are_named_not_finite() {
+    let m = mesh("verification/cantilever_tet10_h05.msh");
+    let mut model = Model::new(&m, Analysis::Solid3d, STEEL, 1.0).unwrap();
+    let e = err_of(model.fix_cylindrical(
+        "clamp",
+        [0.0, 0.05, 0.05],
+        [f64::NAN, 0.0, 0.0],
+        &[gearfe_fem::CylindricalComponent::Radial],
+    ));
+    assert_eq!(
+        e,
+        "fix 'clamp': the axis [NaN, 0.0, 0.0] through [0.0, 0.05, 0.05] m is not made of finite numbers"
+    );
+    let e = err_of(model.couple(
+        "r",
+        "tip",
+        gearfe_fem::CouplingKind::Rigid,
+        [1.0, f64::NAN, 0.0],
+    ));
+    assert_eq!(
+        e,
+        "coupling 'r': the reference point [1.0, NaN, 0.0] m is not made of finite numbers"
+    );
+    let e = err_of(LoadCase::new(&model).add(
+        &model,
+        "p",
+        LoadKind::PointForce {
+            force: [0.0, 1.0, 0.0],
+            point: [f64::NAN, 0.0, 0.0],
+        },
+    ));
+    assert_eq!(e, "load on 'p': point [NaN, 0.0, 0.0] is not finite");
+}
+
+/// Solves the clamped cantilever under a tip force `fy` with modulus `e`, up to the report.
+fn cantilever_report(e: f64, fy: f64) -> Result<gearfe_fem::report::StaticReport, FemError> {
+    let m = mesh("verification/cantilever_tet10_h05.msh");
+    let mat = Material {
+        youngs_modulus: e,
+        poisson_ratio: 0.3,
+    };
+    let mut model = Model::new(&m, Analysis::Solid3d, mat, 1.0)?;
+    model.fix_group("clamp", &[0, 1, 2], None)?;
+    let mut lc = LoadCase::new(&model);
+    lc.add(&model, "tip", LoadKind::Force([0.0, fy, 0.0]))?;
+    let sys = assemble(&model)?;
+    let f = gearfe_fem::factorize(&model, &sys)?;
+    let u = gearfe_fem::solve(&sys, &f, std::slice::from_ref(&lc)).remove(0);
+    let vm = gearfe_fem::post::nodal_von_mises(&model, &u);
+    gearfe_fem::report::report(&model, &sys, &f, &lc, &u, &vm, "m")
+}
+
+/// A tip deflection of ~1e-203 m is reported as such (its square underflows), in proportion
+/// to the 1 kN answer; the von Mises stress likewise.
+#[test]
+fn tiny_displacements_do_not_underflow_to_zero() {
+    let big = cantilever_report(200e9, -1e3).unwrap();
+    let tiny = cantilever_report(200e9, -1e-200).unwrap();
+    let r = tiny.max_displacement_m / big.max_displacement_m;
+    assert!((r / 1e-203 - 1.0).abs() < 1e-9, "{r:e}");
+    let s = tiny.max_von_mises_pa / big.max_von_mises_pa;
+    assert!((s / 1e-203 - 1.0).abs() < 1e-9, "{s:e}");
+}
+
+/// Extreme moduli give either the linear answer (max |u| ∝ 1/E, not 0 by underflow) or an
+/// error naming the cause, never a report of NaN or zero.
+#[test]
+fn extreme_modulus_is_exact_or_an_error() {
+    let base = cantilever_report(200e9, -1e3).unwrap().max_displacement_m;
+    for e in [1e308, 1e-300] {
+        match cantilever_report(e, -1e3) {
+            Ok(r) => {
+                let ratio = r.max_displacement_m / base * (e / 200e9);
+                assert!((ratio - 1.0).abs() < 1e-6, "E = {e:e}: ratio {ratio:e}");
+            }
+            Err(err) => {
+                let msg = err.to_string();
+                assert!(msg.contains("not a finite number"), "E = {e:e}: {msg}");
+            }
+        }
+    }
+}

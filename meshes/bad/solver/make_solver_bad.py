@@ -2,6 +2,7 @@
 
 bad_inverted_tet.msh   patch_tet4.msh with the first two nodes of the first tetrahedron swapped
 bad_degenerate_tet.msh patch_tet4.msh with the first tetrahedron's 4th node replaced by its 3rd
+bad_far_node.msh       patch_tet4.msh with node 1 at x = 1e200 m
 (bad_two_parts.msh and bad_prism_elements.msh come from solver_fixtures.geo, see README.)
 """
 import pathlib
@@ -27,3 +28,19 @@ def edit(change):
 
 (here / "bad_inverted_tet.msh").write_text(edit(lambda t: [t[0], t[2], t[1], t[3], t[4]]))
 (here / "bad_degenerate_tet.msh").write_text(edit(lambda t: [t[0], t[1], t[2], t[3], t[3]]))
+
+
+def far_node():
+    out, in_nodes, done = [], False, False
+    for line in src:
+        if line.startswith("$Nodes"):
+            in_nodes = True
+        elif in_nodes and not done and line.split() == ["0", "0", "0"]:
+            line, done = "1e200 0 0", True
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+# bad_far_node.msh: patch_tet4.msh with node 1 moved to x = 1e200 m (its elements' Jacobians
+# are then ~1e200 or overflow: the message names the node's coordinates, not a sign)
+(here / "bad_far_node.msh").write_text(far_node())
