@@ -196,3 +196,150 @@ fn same_bytes_for_one_and_two_threads() {
     };
     assert_eq!(run("1"), run("2"));
 }
+
+/// Every committed bad case file under `pipelines/static/bad/` fails before any result is
+/// written, with a message naming the file, the line, the field and what was expected.
+#[test]
+fn bad_case_files_name_line_and_field() {
+    let cases: &[(&str, &[&str])] = &[
+        (
+            "force_1e308",
+            &["force_1e308.toml:14: load 1 (group 'tip'): force = [0.0, -1e308, 0.0] N: its magnitude 1e308 N is outside the accepted 1e-9 … 1e12 N (or 0)"],
+        ),
+        (
+            "torque_1e308",
+            &["torque_1e308.toml:14: load 1 (group 'tip'): torque = [1e308, 0.0, 0.0] N·m: its magnitude 1e308 N·m is outside"],
+        ),
+        (
+            "pressure_1e308",
+            &["pressure_1e308.toml:14: load 1 (group 'tip'): pressure = 1e308 Pa: expected 0 or a magnitude within 1e-9 … 1e12 Pa"],
+        ),
+        (
+            "fix_value_nan",
+            &["fix_value_nan.toml:12: fix 1 (group 'clamp'): value = [0.0, NaN, 0.0] m: NaN is not a finite displacement"],
+        ),
+        (
+            "point_force_nan",
+            &["point_force_nan.toml:14: load 1: point = [NaN, 0.05, 0.05] m: expected finite numbers"],
+        ),
+        (
+            "coupling_point_nan",
+            &["coupling_point_nan.toml:16: coupling 'tip_ref': point = [1.0, NaN, 0.05] m: expected finite numbers"],
+        ),
+        (
+            "youngs_1e-300",
+            &["youngs_1e-300.toml:6: material: youngs_modulus = 1e-300 Pa: expected 1e3 … 1e13 Pa"],
+        ),
+        (
+            "youngs_1e308",
+            &["youngs_1e308.toml:6: material: youngs_modulus = 1e308 Pa: expected 1e3 … 1e13 Pa"],
+        ),
+        (
+            "axis_nan",
+            &["axis_nan.toml:13: fix 1 (group 'clamp'): axis = [NaN, 0.0, 0.0]: expected finite numbers"],
+        ),
+        (
+            "duplicate_coupling",
+            &["duplicate_coupling.toml:20: coupling name 'ref' is used twice (lines 13 and 20)"],
+        ),
+        (
+            "coupling_on_clamp",
+            &[
+                "coupling_on_clamp.toml: coupling 'clamp_ref' (line 13): its group 'clamp' shares 37 nodes",
+                "with fix 'clamp' (line 10)",
+                "counted twice",
+            ],
+        ),
+    ];
+    let dir = scratch("bad_cases");
+    for (name, expect) in cases {
+        let out = dir.join(format!("{name}.json"));
+        let o = gearfe()
+            .args([
+                "static",
+                &format!("pipelines/static/bad/{name}.toml"),
+                "--out",
+            ])
+            .arg(&out)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{name}: {err}");
+        for e in *expect {
+            assert!(err.contains(e), "{name}: stderr {err:?} lacks {e:?}");
+        }
+        assert!(
+            !err.contains("panicked") && !err.contains("zero length"),
+            "{err}"
+        );
+        assert!(!out.exists(), "{name}: a result was written");
+    }
+    let listed = std::fs::read_dir(root().join("pipelines/static/bad"))
+        .unwrap()
+        .count();
+    assert_eq!(listed, cases.len(), "every fixture is checked");
+}
+
+/// `--out`, `--vtu` and `--msh` may not be the case file, the mesh or one another; the
+/// inputs are left untouched.
+#[test]
+fn outputs_may_not_overwrite_inputs() {
+    let dir = scratch("overwrite");
+    let mesh = dir.join("beam.msh");
+    std::fs::copy(
+        root().join("meshes/verification/cantilever_tet10_h05.msh"),
+        &mesh,
+    )
+    .unwrap();
+    let case = dir.join("case.toml");
+    std::fs::write(
+        &case,
+        "mesh = \"beam.msh\"\nanalysis = \"3d\"\n[material]\nyoungs_modulus = 2e11\npoisson_ratio = 0.3\n[[fix]]\ngroup = \"clamp\"\n[[load]]\ngroup = \"tip\"\nforce = [0, -1000, 0]\n",
+    )
+    .unwrap();
+    let before = (std::fs::read(&case).unwrap(), std::fs::read(&mesh).unwrap());
+    let other = dir.join("r.json");
+    let sub = dir.join("sub");
+    std::fs::create_dir_all(&sub).unwrap();
+    let via_dots = sub.join("../beam.msh");
+    let runs: [(&[&str], Vec<&std::path::Path>, &str); 4] = [
+        (&["--out"], vec![&case], "--out"),
+        (&["--msh"], vec![&mesh], "is the mesh"),
+        (&["--vtu"], vec![&via_dots], "is the mesh"),
+        (
+            &["--out", "--vtu"],
+            vec![&other, &other],
+            "--vtu and --out are both",
+        ),
+    ];
+    for (flags, paths, expect) in runs {
+        let mut cmd = gearfe();
+        cmd.arg("static").arg(&case);
+        for (f, p) in flags.iter().zip(&paths) {
+            cmd.arg(f).arg(p);
+        }
+        let o = cmd.output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{flags:?}: {err}");
+        assert!(
+            err.contains(expect),
+            "{flags:?}: stderr {err:?} lacks {expect:?}"
+        );
+    }
+    assert!(String::from_utf8_lossy(
+        &gearfe()
+            .arg("static")
+            .arg(&case)
+            .arg("--out")
+            .arg(&case)
+            .output()
+            .unwrap()
+            .stderr
+    )
+    .contains("is the case file: writing the result would overwrite it"));
+    assert_eq!(
+        before,
+        (std::fs::read(&case).unwrap(), std::fs::read(&mesh).unwrap())
+    );
+    assert!(!other.exists());
+}

@@ -28,6 +28,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), String> {
     let c = case::read_case(&args.case)?;
     let mesh_file = case::mesh_path(&args.case, &c);
+    refuse_overwriting(&args, &mesh_file)?;
     let t = Instant::now();
     let pb = spinner("reading the mesh");
     let mesh = gearfe_msh::read(&mesh_file).map_err(|e| e.to_string())?;
@@ -76,6 +77,13 @@ pub fn run(args: Args) -> Result<(), String> {
         );
     }
 
+    let value = serde_json::to_value(&rep).map_err(|e| e.to_string())?;
+    if let Some(field) = first_null(&value, String::new()) {
+        return Err(format!(
+            "{}: the result {field} is not a finite number (an input beyond what the solver can represent); nothing was written",
+            args.case.display()
+        ));
+    }
     let json = serde_json::to_string_pretty(&rep).map_err(|e| e.to_string())?;
     match &args.out {
         Some(p) => write_file(p, json.as_bytes())?,
@@ -133,4 +141,76 @@ fn write_file(p: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
             .map_err(|e| format!("{}: cannot create the folder: {e}", dir.display()))?;
     }
     std::fs::write(p, bytes).map_err(|e| format!("{}: cannot write: {e}", p.display()))
+}
+
+/// The path of the first null in a JSON value (serde_json writes a non-finite number as
+/// null, and the result has no other nulls), e.g. `groups.tip.mean_displacement_m[1]`.
+fn first_null(v: &serde_json::Value, path: String) -> Option<String> {
+    match v {
+        serde_json::Value::Null => Some(path),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_null(x, format!("{path}[{i}]"))),
+        serde_json::Value::Object(o) => o.iter().find_map(|(k, x)| {
+            first_null(
+                x,
+                if path.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{path}.{k}")
+                },
+            )
+        }),
+        _ => None,
+    }
+}
+
+/// Refuses outputs (`--out`, `--vtu`, `--msh`) that are the case file, the mesh or one
+/// another, before any work: the run would destroy its own input or one of its results.
+fn refuse_overwriting(args: &Args, mesh: &std::path::Path) -> Result<(), String> {
+    let inputs = [("the case file", args.case.as_path()), ("the mesh", mesh)];
+    let outputs: Vec<(&str, &std::path::Path)> = [
+        ("--out", &args.out),
+        ("--vtu", &args.vtu),
+        ("--msh", &args.msh),
+    ]
+    .into_iter()
+    .filter_map(|(flag, p)| p.as_deref().map(|p| (flag, p)))
+    .collect();
+    for (i, (flag, out)) in outputs.iter().enumerate() {
+        for (what, input) in &inputs {
+            if same_file(out, input) {
+                return Err(format!(
+                    "{flag} {} is {what}: writing the result would overwrite it; choose another path",
+                    out.display()
+                ));
+            }
+        }
+        for (other, p) in &outputs[..i] {
+            if same_file(out, p) || out == p {
+                return Err(format!(
+                    "{flag} and {other} are both {}: one result would overwrite the other",
+                    out.display()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Whether two paths name one existing file (through links and `..` alike).
+fn same_file(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) if x == y => true,
+        #[cfg(unix)]
+        (Ok(_), Ok(_)) => {
+            use std::os::unix::fs::MetadataExt;
+            match (std::fs::metadata(a), std::fs::metadata(b)) {
+                (Ok(x), Ok(y)) => x.dev() == y.dev() && x.ino() == y.ino(),
+                _ => false,
+            }
+        }
+        _ => false,
+    }
 }
