@@ -152,22 +152,3 @@ pub fn norm_of(a: &[f64]) -> f64 {
 pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The norm neither underflows nor overflows, and is `sqrt(a·a)` bit for bit in range.
-    #[test]
-    fn norm_is_scaled_outside_the_normal_range() {
-        assert_eq!(norm([1e-200, 0.0, 0.0]), 1e-200);
-        assert_eq!(norm([0.0, 1e200, 0.0]), 1e200);
-        assert!((norm([3e-170, 4e-170, 0.0]) / 5e-170 - 1.0).abs() < 1e-15);
-        assert!((norm([3e170, 4e170, 0.0]) / 5e170 - 1.0).abs() < 1e-15);
-        assert_eq!(norm([0.0; 3]), 0.0);
-        assert!(norm([f64::NAN, 1.0, 0.0]).is_nan());
-        assert_eq!(norm([f64::INFINITY, 1.0, 0.0]), f64::INFINITY);
-        let a = [0.3, -1.7, 2.9];
-        assert_eq!(norm(a).to_bits(), dot(a, a).sqrt().to_bits());
-    }
-}

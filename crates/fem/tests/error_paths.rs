@@ -293,3 +293,24 @@ fn extreme_modulus_is_exact_or_an_error() {
         }
     }
 }
+
+/// The norm neither underflows nor overflows, and is `sqrt(a·a)` bit for bit in range (so
+/// results of ordinary inputs do not change); the von Mises stress likewise.
+#[test]
+fn norm_is_scaled_outside_the_normal_range() {
+    use gearfe_fem::geometry::{dot, norm};
+    assert_eq!(norm([1e-200, 0.0, 0.0]), 1e-200);
+    assert_eq!(norm([0.0, 1e200, 0.0]), 1e200);
+    assert!((norm([3e-170, 4e-170, 0.0]) / 5e-170 - 1.0).abs() < 1e-15);
+    assert!((norm([3e170, 4e170, 0.0]) / 5e170 - 1.0).abs() < 1e-15);
+    assert_eq!(norm([0.0; 3]), 0.0);
+    assert!(norm([f64::NAN, 1.0, 0.0]).is_nan());
+    assert_eq!(norm([f64::INFINITY, 1.0, 0.0]), f64::INFINITY);
+    let a = [0.3, -1.7, 2.9];
+    assert_eq!(norm(a).to_bits(), dot(a, a).sqrt().to_bits());
+    let s = [[1e200, 0.0, 0.0], [0.0; 3], [0.0; 3]];
+    assert_eq!(gearfe_fem::material::von_mises(&s), 1e200);
+    let s = [[0.0, 2e-200, 0.0], [2e-200, 0.0, 0.0], [0.0; 3]];
+    let vm = gearfe_fem::material::von_mises(&s);
+    assert!((vm / (3f64.sqrt() * 2e-200) - 1.0).abs() < 1e-15, "{vm:e}");
+}
