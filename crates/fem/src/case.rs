@@ -213,6 +213,17 @@ enum Range {
     Magnitude(f64, f64),
 }
 
+/// What a vector field stands for.
+#[derive(Clone, Copy)]
+enum Quantity {
+    /// A point (m), each coordinate within ±[`LENGTH_MAX_M`].
+    Position,
+    /// A force (N), magnitude 0 or in [`FORCE_N`].
+    Force,
+    /// A torque or moment (N·m), magnitude 0 or in [`MOMENT_N_M`].
+    Moment,
+}
+
 impl StaticCase {
     /// The line of a span in the case file (1 when the case was not read from a file).
     fn line<T>(&self, s: &Spanned<T>) -> usize {
@@ -254,6 +265,25 @@ impl StaticCase {
                         "its magnitude {m:e} {unit} is outside the accepted {lo:e} … {hi:e} {unit} (or 0)"
                     ));
                 }
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the vector fields that are present, each against the range of its quantity.
+    fn check_vectors(
+        &self,
+        what: &str,
+        fields: &[(&str, Option<&Spanned<[f64; 3]>>, Quantity)],
+    ) -> Result<(), (usize, String)> {
+        for (field, v, q) in fields {
+            if let Some(v) = v {
+                let (unit, range) = match q {
+                    Quantity::Position => ("m", Range::Each(LENGTH_MAX_M)),
+                    Quantity::Force => ("N", Range::Magnitude(FORCE_N.0, FORCE_N.1)),
+                    Quantity::Moment => ("N·m", Range::Magnitude(MOMENT_N_M.0, MOMENT_N_M.1)),
+                };
+                self.check3(what, field, v, unit, range)?;
             }
         }
         Ok(())
@@ -330,9 +360,10 @@ impl StaticCase {
                     }
                 }
             }
-            if let Some(p) = &f.axis_point {
-                self.check3(&what, "axis_point", p, "m", Range::Each(LENGTH_MAX_M))?;
-            }
+            self.check_vectors(
+                &what,
+                &[("axis_point", f.axis_point.as_ref(), Quantity::Position)],
+            )?;
             if let Some(a) = &f.axis {
                 self.check3(&what, "axis", a, "", Range::Each(f64::MAX))?;
                 if crate::geometry::norm(*a.get_ref()) == 0.0 {
@@ -362,48 +393,29 @@ impl StaticCase {
                     ),
                 ));
             }
-            self.check3(&what, "point", &c.point, "m", Range::Each(LENGTH_MAX_M))?;
-            if let Some(f) = &c.force {
-                self.check3(
-                    &what,
-                    "force",
-                    f,
-                    "N",
-                    Range::Magnitude(FORCE_N.0, FORCE_N.1),
-                )?;
-            }
-            if let Some(mo) = &c.moment {
-                self.check3(
-                    &what,
-                    "moment",
-                    mo,
-                    "N·m",
-                    Range::Magnitude(MOMENT_N_M.0, MOMENT_N_M.1),
-                )?;
-            }
+            self.check_vectors(
+                &what,
+                &[
+                    ("point", Some(&c.point), Quantity::Position),
+                    ("force", c.force.as_ref(), Quantity::Force),
+                    ("moment", c.moment.as_ref(), Quantity::Moment),
+                ],
+            )?;
         }
         for (i, l) in self.load.iter().enumerate() {
             let what = match &l.group {
                 Some(g) => format!("load {} (group '{g}')", i + 1),
                 None => format!("load {}", i + 1),
             };
-            if let Some(p) = &l.point {
-                self.check3(&what, "point", p, "m", Range::Each(LENGTH_MAX_M))?;
-            }
-            for (field, v) in [("force", &l.force), ("point_force", &l.point_force)] {
-                if let Some(v) = v {
-                    self.check3(&what, field, v, "N", Range::Magnitude(FORCE_N.0, FORCE_N.1))?;
-                }
-            }
-            if let Some(t) = &l.torque {
-                self.check3(
-                    &what,
-                    "torque",
-                    t,
-                    "N·m",
-                    Range::Magnitude(MOMENT_N_M.0, MOMENT_N_M.1),
-                )?;
-            }
+            self.check_vectors(
+                &what,
+                &[
+                    ("point", l.point.as_ref(), Quantity::Position),
+                    ("force", l.force.as_ref(), Quantity::Force),
+                    ("point_force", l.point_force.as_ref(), Quantity::Force),
+                    ("torque", l.torque.as_ref(), Quantity::Moment),
+                ],
+            )?;
             if let Some(p) = &l.pressure {
                 self.check1(&format!("{what}: pressure"), p, "Pa", PRESSURE_PA, true)?;
             }
