@@ -20,9 +20,9 @@
 //! ```
 //!
 //! Every number is checked where it is read, and an error names the file, the line and the
-//! field: all must be finite, and lie in the ranges below (chosen so that no product the
-//! solver forms can overflow or underflow in `f64`, and wide enough for any engineering
-//! structure; a zero load or coordinate is always accepted).
+//! field: all must be finite, and lie in the ranges below (wide enough for any engineering
+//! structure, and far from where the solver's products overflow or underflow in `f64`; a
+//! zero load or coordinate is always accepted).
 //!
 //! | field | accepted |
 //! |---|---|
@@ -48,9 +48,9 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
+pub use crate::model::LENGTH_MAX_M;
 /// Accepted Young's modulus (Pa): from soft gels to beyond diamond (1.2 TPa).
 pub const YOUNGS_MODULUS_PA: (f64, f64) = (1e3, 1e13);
-pub use crate::model::LENGTH_MAX_M;
 /// Largest accepted prescribed displacement (m).
 pub const DISPLACEMENT_MAX_M: f64 = 1e3;
 /// Accepted magnitude of a non-zero force (N).

@@ -1,6 +1,8 @@
 //! `gearfe static CASE.toml`: linear statics of one gmsh mesh (see `gearfe_fem::case` for the
 //! case file). Writes the JSON result to `--out` (or stdout), and optionally the displacement
-//! and von Mises fields as `.vtu` (ParaView) and `.msh` with `$NodeData` (gmsh).
+//! and von Mises fields as `.vtu` (ParaView) and `.msh` with `$NodeData` (gmsh). An output
+//! path that is the case file, the mesh or another output is refused before any work, and a
+//! result that is not a finite number is an error before anything is written.
 
 use super::progress::spinner;
 use gearfe_fem::{assemble, case, factorize, post, report, solve};
