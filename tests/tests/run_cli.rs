@@ -313,3 +313,77 @@ fn rig_file_errors_name_the_field() {
         );
     }
 }
+
+/// Every file under `dir` whose name ends with `.tmp`.
+fn temporaries(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            found.extend(temporaries(&p));
+        } else if p.to_string_lossy().ends_with(".tmp") {
+            found.push(p);
+        }
+    }
+    found
+}
+
+/// Issue 17 item 2: a run that fails after the modal step (here the vibration step cannot make
+/// `spectrum/`: a file has that name) leaves no folder that shows two runs. The previous run's
+/// marker, report, modal folders and a temporary file a killed run left are gone; what is there
+/// is this run's; the error says the folder is incomplete. The next run completes it and writes
+/// the marker.
+#[test]
+fn a_failed_run_leaves_no_mixed_results() {
+    let dir = scratch("run_incomplete");
+    let rig = copy_rig(&dir);
+    let out = dir.join("out");
+    // A previous run's results, as far as this test cares.
+    std::fs::create_dir_all(out.join("modes_fe")).unwrap();
+    std::fs::write(out.join("modes_fe/old.csv"), "old").unwrap();
+    std::fs::write(out.join("report.md"), "# an old report\n").unwrap();
+    std::fs::write(out.join("run.json"), "{\"complete\": true}\n").unwrap();
+    std::fs::write(out.join(".report.md.1.tmp"), "half").unwrap();
+    std::fs::write(out.join("spectrum"), "not a folder").unwrap();
+
+    let o = gearfe()
+        .arg("run")
+        .arg(&rig)
+        .args(["--level", "coarse", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("spectrum") && err.contains("incomplete (no run.json)"),
+        "{err}"
+    );
+    for gone in [
+        "run.json",
+        "report.md",
+        "modes_fe/old.csv",
+        ".report.md.1.tmp",
+    ] {
+        assert!(
+            !out.join(gone).exists(),
+            "{gone} left from the previous run"
+        );
+    }
+    assert!(
+        out.join("modes_fe/modes.json").is_file(),
+        "this run's modes"
+    );
+    assert!(out.join("stiffness.json").is_file(), "this run's stiffness");
+    assert_eq!(temporaries(&out), Vec::<PathBuf>::new());
+
+    // The obstacle removed, the next run (stiffnesses from the cache) completes the folder.
+    std::fs::remove_file(out.join("spectrum")).unwrap();
+    let s = run(&rig, &out);
+    assert!(s.contains("stiffness of stage1: cached"), "{s}");
+    let marker = json(&out.join("run.json"));
+    assert_eq!(marker["complete"], true, "{marker}");
+    assert_eq!(marker["level"], "coarse", "{marker}");
+    assert!(out.join("report.md").is_file() && out.join("spectrum/response.json").is_file());
+    assert_eq!(temporaries(&out), Vec::<PathBuf>::new());
+}

@@ -14,6 +14,16 @@ use std::path::Path;
 
 type R = Result<(), Box<dyn Error>>;
 
+/// Draws an SVG with `draw` (into a `String`, `SVGBackend::with_string`) and writes it to `path`
+/// atomically ([`gearfe_stiffness::write_atomic`]): a plot file is the old one or the whole new
+/// one, never half drawn.
+pub fn write_svg(path: &Path, draw: impl FnOnce(&mut String) -> R) -> R {
+    let mut svg = String::new();
+    draw(&mut svg)?;
+    gearfe_stiffness::write_atomic(path, svg.as_bytes())?;
+    Ok(())
+}
+
 /// Font size of axis labels in these plots (px).
 const LABEL_PX: u32 = 12;
 
@@ -39,12 +49,12 @@ fn share_colour(v: f64) -> RGBColor {
     RGBColor(shade, shade, 255)
 }
 
-fn shapes(r: &ModalReport, path: &Path) -> R {
+fn shapes(r: &ModalReport, out: &mut String) -> R {
     let n = r.dofs.len();
     let cols = 3;
     let rows = r.modes.len().div_ceil(cols);
     let dofs: Vec<String> = r.dofs.iter().map(|d| d.label.clone()).collect();
-    let root = SVGBackend::new(path, (1200, 40 + 260 * rows as u32)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1200, 40 + 260 * rows as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(
         "mass-weighted mode shapes √m·q (blue: x, y translation; red: θ rotation)",
@@ -111,7 +121,7 @@ fn colour_bar(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, desc: &str
     Ok(())
 }
 
-fn energy(r: &ModalReport, path: &Path) -> R {
+fn energy(r: &ModalReport, out: &mut String) -> R {
     let springs: Vec<String> = r
         .modes
         .first()
@@ -133,7 +143,7 @@ fn energy(r: &ModalReport, path: &Path) -> R {
         .max(90);
     let bar_w = 110;
     let width = y_area + 40 + col_w * ns as u32 + bar_w;
-    let root = SVGBackend::new(path, (width, 140 + 40 * nm as u32)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (width, 140 + 40 * nm as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     let (map, bar) = root.split_horizontally(width - bar_w);
     let mut chart = ChartBuilder::on(&map)
@@ -170,7 +180,7 @@ fn energy(r: &ModalReport, path: &Path) -> R {
     Ok(())
 }
 
-fn campbell(r: &ModalReport, path: &Path) -> R {
+fn campbell(r: &ModalReport, out: &mut String) -> R {
     let Some(c) = &r.campbell else { return Ok(()) };
     let (lo, hi) = (
         c.speed_rpm.first().copied().unwrap_or(0.0),
@@ -182,7 +192,7 @@ fn campbell(r: &ModalReport, path: &Path) -> R {
         .fold(1.0_f64, |a, &b| a.max(b))
         * 1.15;
     let (w, h) = (1000, 700);
-    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (w, h)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -267,11 +277,13 @@ pub fn write_all(r: &ModalReport, dir: &Path) -> Result<usize, LpmError> {
         path: dir.join(name).display().to_string(),
         message: e.to_string(),
     };
-    shapes(r, &dir.join("mode_shapes.svg")).map_err(|e| wrap("mode_shapes.svg", e))?;
-    energy(r, &dir.join("energy.svg")).map_err(|e| wrap("energy.svg", e))?;
+    write_svg(&dir.join("mode_shapes.svg"), |s| shapes(r, s))
+        .map_err(|e| wrap("mode_shapes.svg", e))?;
+    write_svg(&dir.join("energy.svg"), |s| energy(r, s)).map_err(|e| wrap("energy.svg", e))?;
     let mut n = 2;
     if r.campbell.is_some() {
-        campbell(r, &dir.join("campbell.svg")).map_err(|e| wrap("campbell.svg", e))?;
+        write_svg(&dir.join("campbell.svg"), |s| campbell(r, s))
+            .map_err(|e| wrap("campbell.svg", e))?;
         n += 1;
     }
     Ok(n)

@@ -41,4 +41,4 @@ pub use v2::{
     Bearing, BearingLoadCase, CrackedMesh, Direction, GearMesh, LoadCase, MeshCurve, MeshLoadCase,
     Shaft, ShaftLoadCase, StiffnessFile, ToothPair, SCHEMA_VERSION,
 };
-pub use write::write;
+pub use write::{write, write_atomic};

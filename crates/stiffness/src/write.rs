@@ -20,14 +20,22 @@ pub fn write(path: &Path, s: &StiffnessFile) -> Result<(), StiffnessError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| StiffnessError::io(dir, e))?;
     }
+    write_atomic(path, text.as_bytes()).map_err(|e| StiffnessError::io(path, e))
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it (`.NAME.PID.tmp`, same
+/// folder, so the rename does not cross file systems), then renamed over it. A reader sees the
+/// old file or the whole new one, never half of one; on an error the temporary file is removed
+/// and the old file is left as it was. Every result file of the chain is written through this.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "stiffness.json".into());
+        .unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, text).map_err(|e| StiffnessError::io(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
+    let r = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if r.is_err() {
         let _ = std::fs::remove_file(&tmp);
-        StiffnessError::io(path, e)
-    })
+    }
+    r
 }

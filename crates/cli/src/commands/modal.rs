@@ -19,8 +19,10 @@ pub struct Args {
     pub out: PathBuf,
 }
 
+/// Writes one result file atomically ([`gearfe_stiffness::write_atomic`]).
 fn write(path: &Path, text: &str) -> Result<(), String> {
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    gearfe_stiffness::write_atomic(path, text.as_bytes())
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Modes of the LPM file `p` with its Campbell spec, written into `dir` (`modes.json`, `modes.csv`,

@@ -6,8 +6,9 @@ use super::report::{mesh_model_order, ResponseReport};
 use crate::error::LpmError;
 use std::path::Path;
 
+/// Writes one result file atomically ([`gearfe_stiffness::write_atomic`]).
 fn write(path: &Path, text: &str) -> Result<(), LpmError> {
-    std::fs::write(path, text).map_err(|e| LpmError::Io {
+    gearfe_stiffness::write_atomic(path, text.as_bytes()).map_err(|e| LpmError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })

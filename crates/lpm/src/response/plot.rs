@@ -5,6 +5,7 @@
 
 use super::report::{mesh_model_order, ResponseReport};
 use crate::error::LpmError;
+use crate::plot::write_svg;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::error::Error;
@@ -79,7 +80,7 @@ fn legend<'a, 'b: 'a, CT: CoordTranslate>(chart: &mut ChartContext<'a, SVGBacken
     Ok(())
 }
 
-fn spectrum(r: &ResponseReport, k: usize, path: &Path) -> R {
+fn spectrum(r: &ResponseReport, k: usize, out: &mut String) -> R {
     let (name, unit) = &r.signals[k];
     let last = r.data.len() - 1;
     let sel: Vec<usize> = if last == 0 { vec![0] } else { vec![last, 0] };
@@ -90,7 +91,7 @@ fn spectrum(r: &ResponseReport, k: usize, path: &Path) -> R {
         .fold(0.0_f64, |a, &b| a.max(b));
     let amax = if amax > 0.0 { amax } else { 1.0 };
     let lo = amax * 1e-6;
-    let root = SVGBackend::new(path, (1200, 600)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1200, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -149,10 +150,10 @@ fn spectrum(r: &ResponseReport, k: usize, path: &Path) -> R {
     Ok(())
 }
 
-fn time(r: &ResponseReport, k: usize, path: &Path) -> R {
+fn time(r: &ResponseReport, k: usize, out: &mut String) -> R {
     let (name, unit) = &r.signals[k];
     let (lo, hi) = padded_range(r.data.iter().flat_map(|d| &d.time_rev[k]), |_| 1.0);
-    let root = SVGBackend::new(path, (1200, 600)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1200, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -177,10 +178,10 @@ fn time(r: &ResponseReport, k: usize, path: &Path) -> R {
     Ok(())
 }
 
-fn stiffness(r: &ResponseReport, path: &Path) -> R {
+fn stiffness(r: &ResponseReport, out: &mut String) -> R {
     let meshes = mesh_model_order(r);
     let rows = meshes.len().max(1);
-    let root = SVGBackend::new(path, (1200, 380 * rows as u32)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1200, 380 * rows as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     for (j, area) in root
         .split_evenly((rows, 1))
@@ -223,7 +224,7 @@ fn stiffness(r: &ResponseReport, path: &Path) -> R {
     Ok(())
 }
 
-fn indicators(r: &ResponseReport, signal: &str, path: &Path) -> R {
+fn indicators(r: &ResponseReport, signal: &str, out: &mut String) -> R {
     let Some(per) = r.crack_sweep.indicators.get(signal) else {
         return Ok(());
     };
@@ -235,7 +236,7 @@ fn indicators(r: &ResponseReport, signal: &str, path: &Path) -> R {
         .collect();
     let dmax = depths_mm.iter().copied().fold(0.0, f64::max).max(1e-3);
     let names: Vec<&String> = per.keys().collect();
-    let root = SVGBackend::new(path, (1200, 700)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1200, 700)).into_drawing_area();
     root.fill(&WHITE)?;
     let areas = root.split_evenly((2, 4));
     for (area, name) in areas.iter().zip(&names) {
@@ -297,16 +298,17 @@ pub fn write_all(r: &ResponseReport, dir: &Path) -> Result<Vec<String>, LpmError
             continue;
         };
         let f = format!("spectrum_{sig}.svg");
-        spectrum(r, k, &dir.join(&f)).map_err(|e| wrap(&f, e))?;
+        write_svg(&dir.join(&f), |s| spectrum(r, k, s)).map_err(|e| wrap(&f, e))?;
         files.push(f);
         let f = format!("time_{sig}.svg");
-        time(r, k, &dir.join(&f)).map_err(|e| wrap(&f, e))?;
+        write_svg(&dir.join(&f), |s| time(r, k, s)).map_err(|e| wrap(&f, e))?;
         files.push(f);
         let f = format!("indicators_{sig}.svg");
-        indicators(r, sig, &dir.join(&f)).map_err(|e| wrap(&f, e))?;
+        write_svg(&dir.join(&f), |s| indicators(r, sig, s)).map_err(|e| wrap(&f, e))?;
         files.push(f);
     }
-    stiffness(r, &dir.join("mesh_stiffness.svg")).map_err(|e| wrap("mesh_stiffness.svg", e))?;
+    write_svg(&dir.join("mesh_stiffness.svg"), |s| stiffness(r, s))
+        .map_err(|e| wrap("mesh_stiffness.svg", e))?;
     files.push("mesh_stiffness.svg".into());
     Ok(files)
 }

@@ -37,13 +37,18 @@ fn points(phase: &serde_json::Value) -> Vec<(f64, f64, f64)> {
 
 /// Draws every bearing of the components report into `path`; an error if there is none.
 pub fn bearing_curves(components: &serde_json::Value, path: &Path) -> R {
+    gearfe_lpm::plot::write_svg(path, |out| draw(components, out))
+}
+
+/// [`bearing_curves`] drawn into `out`.
+fn draw(components: &serde_json::Value, out: &mut String) -> R {
     let bearings = components["bearings"]
         .as_array()
         .filter(|b| !b.is_empty())
         .ok_or("no bearings in the components report")?;
     let cols = 2;
     let rows = bearings.len().div_ceil(cols);
-    let root = SVGBackend::new(path, (1100, 360 * rows as u32)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (1100, 360 * rows as u32)).into_drawing_area();
     root.fill(&WHITE)?;
     for (area, b) in root.split_evenly((rows, cols)).iter().zip(bearings) {
         let models = b["models"].as_array().cloned().unwrap_or_default();

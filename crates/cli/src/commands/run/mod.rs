@@ -75,7 +75,20 @@ impl Timings {
     }
 }
 
-/// Runs the chain.
+/// The completion marker of a run, in the out folder: written last, and only when every step
+/// finished; removed before the first step that rewrites a result.
+pub const MARKER: &str = "run.json";
+
+/// The folders the steps after the stiffness step write whole (`modal`, `vibration`).
+const DERIVED_DIRS: [&str; 3] = ["modes_paper", "modes_fe", "spectrum"];
+
+/// Runs the chain. The out folder never shows two runs: once the rig is read and its meshes
+/// are fresh, the previous run's marker ([`MARKER`]), report and its plots and the folders of
+/// [`DERIVED_DIRS`] are removed (the stiffness cache, `stiffness.json` and `stiffness/`, stays:
+/// [`cache`] decides about it); every result file is written atomically
+/// ([`gearfe_stiffness::write_atomic`]); the marker is written when the report is. A run that
+/// fails after that point leaves no marker, only this run's results of the steps that
+/// finished, and says so in its error.
 pub fn run(args: Args) -> Result<(), String> {
     let out = args.out.clone();
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -90,25 +103,91 @@ pub fn run(args: Args) -> Result<(), String> {
         rig.level
     );
     let made = t.time("meshes", || meshes::ensure_meshes(&rig))?;
-    let st = t.time("stiffness", || stiffness::stiffness(&rig, &out, args.force))?;
+    clear_derived(&out)?;
+    let path = results(&args, &rig, &made, &mut t).map_err(|e| {
+        format!(
+            "{e}\n{}: incomplete (no {MARKER}): this run stopped before its end; the previous \
+             run's results were removed first, so the files there are this run's steps that \
+             finished and the stiffness cache",
+            out.display()
+        )
+    })?;
+    println!("report: {}", path.display());
+    Ok(())
+}
+
+/// Steps 3 to 6 and the marker; returns the report's path.
+fn results(
+    args: &Args,
+    rig: &rig::Rig,
+    made: &[String],
+    t: &mut Timings,
+) -> Result<PathBuf, String> {
+    let out = &args.out;
+    let st = t.time("stiffness", || stiffness::stiffness(rig, out, args.force))?;
     let modal = t.time("modal analysis", || {
-        modal::modal_three_ways(&rig, &st.file, &out)
+        modal::modal_three_ways(rig, &st.file, out)
     })?;
     let vib = t.time("vibration", || {
-        vibration::healthy_and_cracked(&rig, &st.file, &out)
+        vibration::healthy_and_cracked(rig, &st.file, out)
     })?;
     let total: f64 = t.0.iter().map(|(_, s)| s).sum();
     let report = report::Report {
-        rig: &rig,
-        meshes_made: &made,
+        rig,
+        meshes_made: made,
         stiffness: &st,
         modal: &modal,
         vibration: &vib,
-        timings: &t,
+        timings: t,
         total_s: total,
     };
-    let path = report::write_report(&report, &out)?;
+    let path = report::write_report(&report, out)?;
+    let marker = serde_json::json!({
+        "complete": true,
+        "rig_file": args.rig_file.display().to_string(),
+        "level": rig.level,
+        "report": report::FILES[0],
+        "finished_unix_s": std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs()),
+    });
+    let text = serde_json::to_string_pretty(&marker).map_err(|e| e.to_string())? + "\n";
+    let m = out.join(MARKER);
+    gearfe_stiffness::write_atomic(&m, text.as_bytes())
+        .map_err(|e| format!("{}: {e}", m.display()))?;
     print!("{}", report::summary(&report));
-    println!("report: {}", path.display());
+    Ok(path)
+}
+
+/// Removes the previous run's marker (first), its report files ([`report::FILES`]), the
+/// folders of [`DERIVED_DIRS`] and the temporary files (`.NAME.PID.tmp`) a killed run left
+/// in `out`. What is not there is fine.
+fn clear_derived(out: &std::path::Path) -> Result<(), String> {
+    let gone = |p: &std::path::Path, r: std::io::Result<()>| match r {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(format!(
+            "{}: cannot remove the previous run's result: {e}",
+            p.display()
+        )),
+        _ => Ok(()),
+    };
+    let m = out.join(MARKER);
+    gone(&m, std::fs::remove_file(&m))?;
+    for f in report::FILES {
+        let p = out.join(f);
+        gone(&p, std::fs::remove_file(&p))?;
+    }
+    for d in DERIVED_DIRS {
+        let p = out.join(d);
+        if p.is_dir() {
+            gone(&p, std::fs::remove_dir_all(&p))?;
+        }
+    }
+    let entries = std::fs::read_dir(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if name.starts_with('.') && name.ends_with(".tmp") {
+            gone(&e.path(), std::fs::remove_file(e.path()))?;
+        }
+    }
     Ok(())
 }

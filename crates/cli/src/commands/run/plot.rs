@@ -2,7 +2,7 @@
 //! paper's stiffnesses, with this run's FE stiffnesses, and Table 6's measured column), and
 //! `stiffness_ratios.svg`: FE / paper and FE / analytical for every stiffness, on a log axis.
 
-use gearfe_lpm::plot::{category_label, text_width};
+use gearfe_lpm::plot::{category_label, text_width, write_svg};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::Path;
@@ -24,6 +24,20 @@ const COLORS: [RGBColor; 3] = [
 /// Grouped bars, one group per label, one bar per series; `log` for a log10 y axis.
 pub fn grouped_bars(
     path: &Path,
+    title: &str,
+    y_desc: &str,
+    series: &[&str],
+    groups: &[Group],
+    log: bool,
+) -> R {
+    write_svg(path, |out| {
+        draw_bars(out, title, y_desc, series, groups, log)
+    })
+}
+
+/// [`grouped_bars`] drawn into `out`.
+fn draw_bars(
+    out: &mut String,
     title: &str,
     y_desc: &str,
     series: &[&str],
@@ -53,7 +67,7 @@ pub fn grouped_bars(
     let widest = labels.iter().map(|l| text_width(l)).max().unwrap_or(0);
     let rotate = widest > 60;
     let label_area = if rotate { widest + 12 } else { 40 };
-    let root = SVGBackend::new(path, (width.max(640), 380 + label_area)).into_drawing_area();
+    let root = SVGBackend::with_string(out, (width.max(640), 380 + label_area)).into_drawing_area();
     root.fill(&WHITE)?;
     let label_style = if rotate {
         ("sans-serif", 12)

@@ -132,7 +132,7 @@ fn write_plots(r: &Report, out: &Path) -> Result<(), String> {
             ],
         })
         .collect();
-    let f = out.join("frequencies.svg");
+    let f = out.join(FILES[1]);
     grouped_bars(
         &f,
         "eigenfrequencies by paper-model mode (FE mode of the same shape, by MAC)",
@@ -142,10 +142,10 @@ fn write_plots(r: &Report, out: &Path) -> Result<(), String> {
         false,
     )
     .map_err(|e| format!("{}: {e}", f.display()))?;
-    let f = out.join("bearing_curves.svg");
+    let f = out.join(FILES[2]);
     super::bearing_plot::bearing_curves(&r.stiffness.components, &f)
         .map_err(|e| format!("{}: {e}", f.display()))?;
-    let f = out.join("stiffness_ratios.svg");
+    let f = out.join(FILES[3]);
     grouped_bars(
         &f,
         "this run's stiffness against the paper and the analytical model",
@@ -157,11 +157,20 @@ fn write_plots(r: &Report, out: &Path) -> Result<(), String> {
     .map_err(|e| format!("{}: {e}", f.display()))
 }
 
+/// The files [`write_report`] writes into the out folder: the report, then its plots.
+pub const FILES: [&str; 4] = [
+    "report.md",
+    "frequencies.svg",
+    "bearing_curves.svg",
+    "stiffness_ratios.svg",
+];
+
 /// Writes `out/report.md` and its plots.
 pub fn write_report(r: &Report, out: &Path) -> Result<PathBuf, String> {
     write_plots(r, out)?;
-    let path = out.join("report.md");
-    std::fs::write(&path, markdown(r)).map_err(|e| format!("{}: {e}", path.display()))?;
+    let path = out.join(FILES[0]);
+    gearfe_stiffness::write_atomic(&path, markdown(r).as_bytes())
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
 }
 
