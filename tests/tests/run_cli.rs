@@ -346,14 +346,10 @@ fn a_failed_run_leaves_no_mixed_results() {
     std::fs::write(out.join(".report.md.1.tmp"), "half").unwrap();
     std::fs::write(out.join("spectrum"), "not a folder").unwrap();
 
-    let o = gearfe()
-        .arg("run")
-        .arg(&rig)
-        .args(["--level", "coarse", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!o.status.success());
+    let (rig_s, out_s) = (rig.to_str().unwrap(), out.to_str().unwrap());
+    let args = ["run", rig_s, "--level", "coarse", "--out", out_s];
+    let o = gearfe().args(args).output().unwrap();
+    assert!(!o.status.success(), "the vibration step cannot write");
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
         err.contains("spectrum") && err.contains("incomplete (no run.json)"),
