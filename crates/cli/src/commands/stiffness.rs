@@ -123,7 +123,8 @@ pub fn run(args: Args) -> Result<(), String> {
         let c = gearfe_components::components_file::ComponentsFile::load(&args.components)
             .map_err(|e| e.to_string())?;
         let c = with_bearing_fe(c, &args.bearing_fe)?;
-        let r = gearfe_components::run::run(&c).map_err(|e| e.to_string())?;
+        let meshing = gearfe_components::meshes::Meshing::new(&args.components);
+        let r = gearfe_components::run::run_with(&c, &meshing).map_err(|e| e.to_string())?;
         let command = format!(
             "gearfe stiffness --components {}",
             args.components.display()

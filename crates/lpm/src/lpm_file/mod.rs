@@ -13,6 +13,7 @@ use crate::error::LpmError;
 use crate::model::{
     mesh_vector, Gear, Model, Spring, SpringKind, DOFS_PER_GEAR, DOF_THETA, DOF_X, DOF_Y,
 };
+pub use parse::{DIAMETER_M, INERTIA_KG_M2, MASS_KG, SPEED_RPM, STIFFNESS, TORQUE_N_M};
 use response_settings::ResponseSettings;
 use std::collections::BTreeMap;
 

@@ -14,15 +14,17 @@ use toml::Spanned;
 /// Physical ranges of the LPM file's numbers: wide enough for any gear train from a watch to a
 /// wind turbine (and for near-rigid idealizations: the modal solver is exact at any stiffness
 /// ratio), narrow enough that no product of them overflows. Masses (kg).
-pub(super) const MASS_KG: (f64, f64) = (1e-6, 1e6);
+pub const MASS_KG: (f64, f64) = (1e-6, 1e6);
 /// Polar inertias (kg·m²).
-pub(super) const INERTIA_KG_M2: (f64, f64) = (1e-15, 1e6);
+pub const INERTIA_KG_M2: (f64, f64) = (1e-15, 1e6);
 /// Diameters (m).
-pub(super) const DIAMETER_M: (f64, f64) = (1e-4, 1e2);
+pub const DIAMETER_M: (f64, f64) = (1e-4, 1e2);
 /// Stiffnesses (N/m or N·m/rad).
-pub(super) const STIFFNESS: (f64, f64) = (1e-9, 1e22);
+pub const STIFFNESS: (f64, f64) = (1e-9, 1e22);
 /// Speeds (r/min).
-pub(super) const SPEED_RPM: (f64, f64) = (1e-6, 1e6);
+pub const SPEED_RPM: (f64, f64) = (1e-6, 1e6);
+/// Torques (N·m).
+pub const TORQUE_N_M: (f64, f64) = (1e-9, 1e9);
 /// `x` as a reader wants it in a message: plain between 1e-4 and 1e6, else `1e308`-style.
 pub(super) fn number(x: f64) -> String {
     if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {

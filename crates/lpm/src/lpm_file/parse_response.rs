@@ -93,6 +93,29 @@ fn list_positive(
     Ok(x.clone())
 }
 
+/// A non-empty list of numbers in `range`.
+fn list_within(
+    cx: &Ctx,
+    v: &Spanned<Vec<f64>>,
+    field: &str,
+    range: (f64, f64),
+) -> Result<Vec<f64>, LpmError> {
+    let x = list_positive(cx, v, field, false)?;
+    match x.iter().find(|a| !(range.0..=range.1).contains(*a)) {
+        Some(a) => cx.err(
+            v.span(),
+            field,
+            format!(
+                "every entry must be in [{}, {}], got {}",
+                super::parse::number(range.0),
+                super::parse::number(range.1),
+                super::parse::number(*a)
+            ),
+        ),
+        None => Ok(x),
+    }
+}
+
 fn non_negative(cx: &Ctx, v: &Spanned<f64>, field: &str) -> Result<f64, LpmError> {
     let x = *v.get_ref();
     if x.is_finite() && x >= 0.0 {
@@ -318,11 +341,18 @@ pub(super) fn parse(
         Some(s) => {
             let sw = s.get_ref();
             let torques = match &sw.torques_n_m {
-                Some(v) => list_positive(cx, v, "response.sweep.torques_n_m", false)?,
+                Some(v) => list_within(
+                    cx,
+                    v,
+                    "response.sweep.torques_n_m",
+                    super::parse::TORQUE_N_M,
+                )?,
                 None => Vec::new(),
             };
             let speeds = match &sw.speeds_rpm {
-                Some(v) => list_positive(cx, v, "response.sweep.speeds_rpm", false)?,
+                Some(v) => {
+                    list_within(cx, v, "response.sweep.speeds_rpm", super::parse::SPEED_RPM)?
+                }
                 None => Vec::new(),
             };
             if torques.is_empty() && speeds.is_empty() {
@@ -344,8 +374,12 @@ pub(super) fn parse(
     };
     Ok(ResponseSettings {
         input_gear,
-        speed_rpm: cx.positive(&r.speed_rpm, "response.speed_rpm")?,
-        torque_n_m: cx.positive(&r.torque_n_m, "response.torque_n_m")?,
+        speed_rpm: cx.physical(&r.speed_rpm, "response.speed_rpm", super::parse::SPEED_RPM)?,
+        torque_n_m: cx.physical(
+            &r.torque_n_m,
+            "response.torque_n_m",
+            super::parse::TORQUE_N_M,
+        )?,
         preload_shaft,
         torque_shaft,
         damping,

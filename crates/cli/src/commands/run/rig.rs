@@ -190,12 +190,20 @@ impl Rig {
     /// input gear exists, and the torque the shaft models are loaded with is the operating one.
     fn check(&self) -> Result<(), String> {
         let o = &self.operating;
-        for (what, v) in [
-            ("operating.input_speed_rpm", o.input_speed_rpm),
-            ("operating.torque_n_m", o.torque_n_m),
+        for (what, v, (lo, hi)) in [
+            (
+                "operating.input_speed_rpm",
+                o.input_speed_rpm,
+                gearfe_lpm::lpm_file::SPEED_RPM,
+            ),
+            (
+                "operating.torque_n_m",
+                o.torque_n_m,
+                gearfe_lpm::lpm_file::TORQUE_N_M,
+            ),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(format!("{what} must be finite and > 0, got {v}"));
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                return Err(format!("{what} must be in [{lo:e}, {hi:e}], got {v:e}"));
             }
         }
         if let Some(d) = self.crack_depth_m {
