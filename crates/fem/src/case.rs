@@ -224,6 +224,9 @@ enum Quantity {
     Moment,
 }
 
+/// A named vector field of a case-file block, if present, and the quantity it is.
+type VectorField<'a> = (&'a str, Option<&'a Spanned<[f64; 3]>>, Quantity);
+
 impl StaticCase {
     /// The line of a span in the case file (1 when the case was not read from a file).
     fn line<T>(&self, s: &Spanned<T>) -> usize {
@@ -271,11 +274,7 @@ impl StaticCase {
     }
 
     /// Checks the vector fields that are present, each against the range of its quantity.
-    fn check_vectors(
-        &self,
-        what: &str,
-        fields: &[(&str, Option<&Spanned<[f64; 3]>>, Quantity)],
-    ) -> Result<(), (usize, String)> {
+    fn check_vectors(&self, what: &str, fields: &[VectorField<'_>]) -> Result<(), (usize, String)> {
         for (field, v, q) in fields {
             if let Some(v) = v {
                 let (unit, range) = match q {
