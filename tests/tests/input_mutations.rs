@@ -116,6 +116,17 @@ fn run(file: &str, check: impl Fn(&str) -> Result<(), String>) -> (usize, Vec<St
     (all.len(), bad)
 }
 
+/// At least `min` mutants ran (the generator still reaches the file's fields) and none broke.
+fn assert_none_broke((n, bad): (usize, Vec<String>), min: usize) {
+    assert!(n > min, "only {n} mutants");
+    assert!(
+        bad.is_empty(),
+        "{} of {n} mutants:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
 fn finite(what: &str, xs: impl IntoIterator<Item = f64>) -> Result<(), String> {
     match xs.into_iter().find(|x| !x.is_finite()) {
         Some(x) => Err(format!("{what} is {x}")),
@@ -125,7 +136,7 @@ fn finite(what: &str, xs: impl IntoIterator<Item = f64>) -> Result<(), String> {
 
 #[test]
 fn lpm_file_mutants_end_in_a_result_or_an_error() {
-    let (n, bad) = run("pipelines/paper_table6.toml", |t| {
+    let outcome = run("pipelines/paper_table6.toml", |t| {
         let Ok(p) = gearfe_lpm::LpmFile::parse(t, "m.toml") else {
             return Ok(());
         };
@@ -153,18 +164,12 @@ fn lpm_file_mutants_end_in_a_result_or_an_error() {
         }
         Ok(())
     });
-    assert!(n > 500, "only {n} mutants");
-    assert!(
-        bad.is_empty(),
-        "{} of {n} mutants:\n{}",
-        bad.len(),
-        bad.join("\n")
-    );
+    assert_none_broke(outcome, 500);
 }
 
 #[test]
 fn gear_file_mutants_end_in_a_result_or_an_error() {
-    let (n, bad) = run("meshes/gears/rig_gears.toml", |t| {
+    let outcome = run("meshes/gears/rig_gears.toml", |t| {
         if let Ok(g) = gearfe_gear::geometry::config::GearFile::from_toml(t, "m.toml") {
             for st in &g.stage {
                 let _ = g.pair(st);
@@ -172,26 +177,14 @@ fn gear_file_mutants_end_in_a_result_or_an_error() {
         }
         Ok(())
     });
-    assert!(n > 500, "only {n} mutants");
-    assert!(
-        bad.is_empty(),
-        "{} of {n} mutants:\n{}",
-        bad.len(),
-        bad.join("\n")
-    );
+    assert_none_broke(outcome, 500);
 }
 
 #[test]
 fn components_file_mutants_end_in_a_result_or_an_error() {
-    let (n, bad) = run("pipelines/components.toml", |t| {
+    let outcome = run("pipelines/components.toml", |t| {
         let _ = gearfe_components::components_file::ComponentsFile::parse(t, "m.toml");
         Ok(())
     });
-    assert!(n > 300, "only {n} mutants");
-    assert!(
-        bad.is_empty(),
-        "{} of {n} mutants:\n{}",
-        bad.len(),
-        bad.join("\n")
-    );
+    assert_none_broke(outcome, 300);
 }
