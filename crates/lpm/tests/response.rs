@@ -651,3 +651,20 @@ fn synthetic_fixture_is_current() {
     );
     StiffnessFile::parse(&committed, path).unwrap();
 }
+
+/// A cracked tooth index beyond the pinion's teeth was accepted (issue 17 item 6).
+#[test]
+fn a_cracked_tooth_beyond_the_pinion_is_an_error() {
+    let mut sf = common::synthetic_file(PAPER_K2, &depths());
+    sf.gear_meshes.get_mut("stage2").unwrap().cracked[0].cracked_tooth = 17;
+    let e = match DynamicModel::new(&common::paper(), Some((&sf, "synthetic.json")), None) {
+        Ok(_) => panic!("tooth 17 of a 17-tooth pinion was accepted"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        e.starts_with("synthetic.json")
+            && e.contains("gear_meshes.stage2.cracked[0].cracked_tooth = 17")
+            && e.contains("17 teeth"),
+        "{e}"
+    );
+}

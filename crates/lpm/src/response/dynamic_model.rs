@@ -270,6 +270,24 @@ impl DynamicModel {
             .or_else(|| settings.cracked_mesh.clone());
         let cracked = choose_cracked(&meshes, want)?;
         for m in &meshes {
+            // The cracked tooth is one of the pinion's (a larger index is not a tooth of it).
+            let cr = m.entry.iter().flat_map(|e| e.cracked.iter().enumerate());
+            for (i, c) in cr {
+                if c.cracked_tooth >= m.teeth {
+                    return Err(LpmError::Stiffness {
+                        file: stiffness.map(|(_, n)| n.to_string()).unwrap_or_default(),
+                        message: format!(
+                            "gear_meshes.{}.cracked[{i}].cracked_tooth = {}: the pinion has {} teeth (0..{})",
+                            m.name,
+                            c.cracked_tooth,
+                            m.teeth,
+                            m.teeth - 1
+                        ),
+                    });
+                }
+            }
+        }
+        for m in &meshes {
             if m.entry.as_ref().and_then(|e| e.curve.as_ref()).is_none() {
                 notes.push(format!(
                     "mesh {}: no stiffness curve{}: constant stiffness {:.6e} N/m (cos^n(beta) {:.6} applied) — it excites nothing",
