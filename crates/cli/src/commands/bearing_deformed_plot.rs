@@ -44,77 +44,79 @@ pub fn bearing_deformed(outlines: &[(String, &Outline)], path: &Path) -> R {
     }
     let cols = 2;
     let rows = outlines.len().div_ceil(cols);
-    let root = SVGBackend::new(path, (1100, 570 * rows as u32)).into_drawing_area();
-    root.fill(&WHITE)?;
-    for (area, (name, o)) in root.split_evenly((rows, cols)).iter().zip(outlines) {
-        let pts = || o.bodies.iter().flat_map(|b| b.loops.iter().flatten());
-        let r = pts().map(|p| p[0].hypot(p[1])).fold(0.0f64, f64::max);
-        let umax = pts().map(|p| p[2].hypot(p[3])).fold(0.0f64, f64::max);
-        if r <= 0.0 {
-            continue;
-        }
-        let scale = if umax > 0.0 {
-            round_down(0.04 * r / umax)
-        } else {
-            1.0
-        };
-        let area = area.titled(
-            &format!(
-                "{name} {}: displacements × {scale:.0e} (grey: undeformed)",
-                o.phase
-            ),
-            ("sans-serif", 15),
-        )?;
-        // Equal scales in x and y: the range of the longer side widened.
-        let (w, h) = area.dim_in_pixel();
-        let (ax, ay) = (
-            (w as f64 / h as f64).max(1.0),
-            (h as f64 / w as f64).max(1.0),
-        );
-        let e = 1.08 * r * 1e3;
-        let mut chart = ChartBuilder::on(&area)
-            .margin(6)
-            .build_cartesian_2d(-e * ax..e * ax, -e * ay..e * ay)?;
-        for b in &o.bodies {
-            let color = if b.name.starts_with("roller") {
-                ROLLER
+    gearfe_lpm::plot::write_svg(path, |out| {
+        let root = SVGBackend::with_string(out, (1100, 570 * rows as u32)).into_drawing_area();
+        root.fill(&WHITE)?;
+        for (area, (name, o)) in root.split_evenly((rows, cols)).iter().zip(outlines) {
+            let pts = || o.bodies.iter().flat_map(|b| b.loops.iter().flatten());
+            let r = pts().map(|p| p[0].hypot(p[1])).fold(0.0f64, f64::max);
+            let umax = pts().map(|p| p[2].hypot(p[3])).fold(0.0f64, f64::max);
+            if r <= 0.0 {
+                continue;
+            }
+            let scale = if umax > 0.0 {
+                round_down(0.04 * r / umax)
             } else {
-                RING
+                1.0
             };
-            for lp in &b.loops {
+            let area = area.titled(
+                &format!(
+                    "{name} {}: displacements × {scale:.0e} (grey: undeformed)",
+                    o.phase
+                ),
+                ("sans-serif", 15),
+            )?;
+            // Equal scales in x and y: the range of the longer side widened.
+            let (w, h) = area.dim_in_pixel();
+            let (ax, ay) = (
+                (w as f64 / h as f64).max(1.0),
+                (h as f64 / w as f64).max(1.0),
+            );
+            let e = 1.08 * r * 1e3;
+            let mut chart = ChartBuilder::on(&area)
+                .margin(6)
+                .build_cartesian_2d(-e * ax..e * ax, -e * ay..e * ay)?;
+            for b in &o.bodies {
+                let color = if b.name.starts_with("roller") {
+                    ROLLER
+                } else {
+                    RING
+                };
+                for lp in &b.loops {
+                    chart.draw_series(LineSeries::new(
+                        lp.iter().map(|p| (p[0] * 1e3, p[1] * 1e3)),
+                        UNDEFORMED.stroke_width(1),
+                    ))?;
+                    chart.draw_series(LineSeries::new(
+                        lp.iter()
+                            .map(|p| ((p[0] + scale * p[2]) * 1e3, (p[1] + scale * p[3]) * 1e3)),
+                        color.stroke_width(1),
+                    ))?;
+                }
+            }
+            let fmax = o.contacts.iter().map(|c| c[6]).fold(0.0f64, f64::max);
+            for c in o.contacts.iter().filter(|_| fmax > 0.0) {
+                let l = 0.06 * r * c[6] / fmax * 1e3;
+                let p0 = ((c[0] + scale * c[2]) * 1e3, (c[1] + scale * c[3]) * 1e3);
+                let (nx, ny) = (c[4], c[5]);
+                let p1 = (p0.0 + l * nx, p0.1 + l * ny);
+                let hl = 0.3 * l;
+                let head = |s: f64| {
+                    (
+                        p1.0 - hl * (nx * 0.87 - s * ny * 0.5),
+                        p1.1 - hl * (ny * 0.87 + s * nx * 0.5),
+                    )
+                };
+                chart.draw_series(LineSeries::new([p0, p1], BLACK.stroke_width(1)))?;
                 chart.draw_series(LineSeries::new(
-                    lp.iter().map(|p| (p[0] * 1e3, p[1] * 1e3)),
-                    UNDEFORMED.stroke_width(1),
-                ))?;
-                chart.draw_series(LineSeries::new(
-                    lp.iter()
-                        .map(|p| ((p[0] + scale * p[2]) * 1e3, (p[1] + scale * p[3]) * 1e3)),
-                    color.stroke_width(1),
+                    [head(1.0), p1, head(-1.0)],
+                    BLACK.stroke_width(1),
                 ))?;
             }
         }
-        let fmax = o.contacts.iter().map(|c| c[6]).fold(0.0f64, f64::max);
-        for c in o.contacts.iter().filter(|_| fmax > 0.0) {
-            let l = 0.06 * r * c[6] / fmax * 1e3;
-            let p0 = ((c[0] + scale * c[2]) * 1e3, (c[1] + scale * c[3]) * 1e3);
-            let (nx, ny) = (c[4], c[5]);
-            let p1 = (p0.0 + l * nx, p0.1 + l * ny);
-            let hl = 0.3 * l;
-            let head = |s: f64| {
-                (
-                    p1.0 - hl * (nx * 0.87 - s * ny * 0.5),
-                    p1.1 - hl * (ny * 0.87 + s * nx * 0.5),
-                )
-            };
-            chart.draw_series(LineSeries::new([p0, p1], BLACK.stroke_width(1)))?;
-            chart.draw_series(LineSeries::new(
-                [head(1.0), p1, head(-1.0)],
-                BLACK.stroke_width(1),
-            ))?;
-        }
-    }
-    root.present()?;
-    Ok(())
+        root.present()?;
+        Ok(())
+    })
 }
 
 #[cfg(test)]

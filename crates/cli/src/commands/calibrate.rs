@@ -108,9 +108,11 @@ pub fn run(args: Args) -> Result<(), String> {
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
         let path = dir.join("calibration.json");
-        std::fs::write(
+        gearfe_stiffness::write_atomic(
             &path,
-            serde_json::to_string_pretty(&c).map_err(|e| e.to_string())?,
+            serde_json::to_string_pretty(&c)
+                .map_err(|e| e.to_string())?
+                .as_bytes(),
         )
         .map_err(|e| format!("{}: {e}", path.display()))?;
     }

@@ -142,7 +142,8 @@ fn write_file(p: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("{}: cannot create the folder: {e}", dir.display()))?;
     }
-    std::fs::write(p, bytes).map_err(|e| format!("{}: cannot write: {e}", p.display()))
+    gearfe_stiffness::write_atomic(p, bytes)
+        .map_err(|e| format!("{}: cannot write: {e}", p.display()))
 }
 
 /// The path of the first null in a JSON value (serde_json writes a non-finite number as

@@ -256,7 +256,8 @@ pub fn write_component_files(
     let report = dir.join("components.json");
     let rep = r.report();
     let text = serde_json::to_string_pretty(&rep).map_err(|e| e.to_string())?;
-    std::fs::write(&report, text).map_err(|e| format!("{}: {e}", report.display()))?;
+    gearfe_stiffness::write_atomic(&report, text.as_bytes())
+        .map_err(|e| format!("{}: {e}", report.display()))?;
     let outlines = super::bearing_deformed_plot::outlines(r);
     let svg = dir.join("bearing_deformed.svg");
     if outlines.is_empty() {

@@ -129,7 +129,8 @@ pub fn store_key(dir: &Path, key: &CacheKey, outputs: &[&str]) -> Result<(), Str
     };
     let path = dir.join("cache.json");
     let text = serde_json::to_string_pretty(&record).map_err(|e| e.to_string())?;
-    std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+    gearfe_stiffness::write_atomic(&path, text.as_bytes())
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Whether every file of `outputs` in `dir` is still what the part wrote (`record`): `Err`
