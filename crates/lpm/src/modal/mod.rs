@@ -35,6 +35,12 @@ pub struct Modes {
 
 /// Solve `K Q = ω² M Q`, the free undamped `M ẍ + K x = 0` (Paper eqs 3–4); eigenvalues below
 /// `zero_tol_rel · λ_max` become 0.
+///
+/// A matrices-only path, kept as an independent reference for the tests: its rigid-mode cut is
+/// not scale-invariant (a stiffness ratio beyond about `1 / zero_tol_rel` turns a genuine mode
+/// into a rigid one). An LPM model goes through [`solve_model`], which needs no tolerance and
+/// names the gear or spring at fault. Errors: non-square or mismatched matrices, a non-finite
+/// entry (named by matrix, row, column and value), M not positive definite, K not semi-definite.
 pub fn solve(m: &Mat<f64>, k: &Mat<f64>, zero_tol_rel: f64) -> Result<Modes, LpmError> {
     let n = m.nrows();
     if m.ncols() != n || k.nrows() != n || k.ncols() != n || n == 0 {
@@ -46,12 +52,21 @@ pub fn solve(m: &Mat<f64>, k: &Mat<f64>, zero_tol_rel: f64) -> Result<Modes, Lpm
             k.ncols()
         )));
     }
-    for i in 0..n {
+    if !(zero_tol_rel.is_finite() && (0.0..1.0).contains(&zero_tol_rel)) {
+        return Err(LpmError::Numeric(format!(
+            "zero_tol_rel = {zero_tol_rel}: expected a finite fraction in [0, 1)"
+        )));
+    }
+    for (name, a) in [("M", m), ("K", k)] {
         for j in 0..n {
-            if !m[(i, j)].is_finite() || !k[(i, j)].is_finite() {
-                return Err(LpmError::Numeric(format!(
-                    "non-finite entry at ({i}, {j}) of M or K"
-                )));
+            for i in 0..n {
+                let v = a[(i, j)];
+                if !v.is_finite() {
+                    return Err(LpmError::Numeric(format!(
+                        "{name}[{i}, {j}] = {v}: every entry of the mass and stiffness matrices \
+                         must be finite (a model's springs and gears are named by solve_model)"
+                    )));
+                }
             }
         }
     }
@@ -145,4 +160,35 @@ fn backward_solve_transposed(l: faer::MatRef<'_, f64>, b: faer::MatRef<'_, f64>)
         }
     }
     x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn diag(v: &[f64]) -> Mat<f64> {
+        Mat::from_fn(v.len(), v.len(), |i, j| if i == j { v[i] } else { 0.0 })
+    }
+
+    #[test]
+    fn non_finite_entry_is_named_by_matrix_row_column_and_value() {
+        let mut k = diag(&[1.0, 2.0]);
+        k[(1, 0)] = f64::NAN;
+        let e = solve(&diag(&[1.0, 1.0]), &k, 1e-9).unwrap_err().to_string();
+        assert!(e.contains("K[1, 0] = NaN"), "{e}");
+        let e = solve(&diag(&[1.0, f64::INFINITY]), &diag(&[1.0, 2.0]), 1e-9)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("M[1, 1] = inf"), "{e}");
+    }
+
+    #[test]
+    fn tolerance_outside_0_1_is_refused() {
+        for tol in [f64::NAN, -1e-9, 1.0, f64::INFINITY] {
+            let e = solve(&diag(&[1.0]), &diag(&[1.0]), tol)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("zero_tol_rel"), "{tol}: {e}");
+        }
+    }
 }
