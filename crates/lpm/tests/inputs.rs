@@ -157,6 +157,21 @@ fn out_of_range_values_name_the_field_and_line() {
             "mesh_harmonics = 4000000000",
             "campbell.mesh_harmonics",
         ),
+        (
+            "record_revolutions = 18",
+            "record_revolutions = 100000000",
+            "response.record_revolutions",
+        ),
+        (
+            "mesh_harmonics = 5",
+            "mesh_harmonics = 4000000000",
+            "response.mesh_harmonics",
+        ),
+        (
+            "sidebands = 6",
+            "sidebands = 4000000000",
+            "response.sidebands",
+        ),
     ] {
         let t = paper_text().replacen(from, to, 1);
         assert_field_line(&t, to, field);

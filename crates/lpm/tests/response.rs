@@ -376,6 +376,40 @@ fn reduced_step_matches_dense_peer_through_contact_changes() {
     );
 }
 
+/// Issue 17 item 9: a record of 100,000 revolutions at 10,000 steps per period would need
+/// terabytes; the run is refused with the estimate and the settings before a case runs. The
+/// estimate of a case that runs is what the budget's module docs state, counted on the arrays the
+/// case holds: three times its record (record, spectrum, windowed copy) plus its curves.
+#[test]
+fn a_response_beyond_the_memory_budget_is_refused_before_it_runs() {
+    let sf = common::synthetic_file(PAPER_K2, &[]);
+    let mut p = common::paper();
+    let s = p.response.as_mut().unwrap();
+    s.record_revolutions = 100_000;
+    s.steps_per_period = 1e4;
+    let e = run_sweep(&p, Some((&sf, "synthetic")), &SweepRequest::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("GiB") && e.contains("response.record_revolutions = 100000"),
+        "{e}"
+    );
+    let mut p = common::paper();
+    let s = p.response.as_mut().unwrap();
+    s.discard = Discard::Fixed(1);
+    s.record_revolutions = 2;
+    let dm = DynamicModel::new(&p, Some((&sf, "synthetic")), None).unwrap();
+    let raw = dm.run_case(0.0, 3000.0, 1.0).unwrap();
+    let record: usize = raw.signals.iter().map(|x| 8 * x.len()).sum();
+    let curves: usize = raw.stiffness_over_rev.iter().map(|x| 8 * x.len()).sum();
+    let est = gearfe_lpm::response::budget::case_bytes(&dm, raw.steps_per_revolution);
+    assert_eq!(
+        est,
+        (3 * record + curves) as f64,
+        "estimate for a record of {record} B and curves of {curves} B"
+    );
+}
+
 /// Contact loss: with the relief above and 0.05 N·m the whole stage-2 mesh separates for part of
 /// the revolution; the case reports a loss fraction > 0 and the mesh force never pulls.
 #[test]

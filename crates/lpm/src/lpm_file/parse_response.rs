@@ -4,6 +4,7 @@
 use super::parse::Ctx;
 use super::response_settings::{
     signal_catalogue, Contact, Damping, Discard, MeshInput, OperatingSweep, ResponseSettings,
+    MAX_LABELS, MAX_PEAKS, MAX_REVOLUTIONS,
 };
 use super::{GearSpec, MeshSpec, ShaftSpec};
 use crate::error::LpmError;
@@ -162,8 +163,8 @@ pub(super) fn parse(
         Some(t) => shaft_ref(t, "response.torque_shaft")?,
         None => preload_shaft.clone(),
     };
-    let count_opt = |v: &Option<Spanned<i64>>, field: &str, min: i64, d: u32| match v {
-        Some(x) => cx.count(x, field, min),
+    let count_opt = |v: &Option<Spanned<i64>>, field: &str, min: i64, max: i64, d: u32| match v {
+        Some(x) => cx.count_in(x, field, min, max),
         None => Ok(d),
     };
     let damping = match r.damping.get_ref().as_str() {
@@ -224,12 +225,17 @@ pub(super) fn parse(
         )?,
     };
     let discard = match &r.discard_revolutions {
-        Some(d) => Discard::Fixed(cx.count(d, "response.discard_revolutions", 0)? as usize),
+        Some(d) => {
+            Discard::Fixed(
+                cx.count_in(d, "response.discard_revolutions", 0, MAX_REVOLUTIONS)? as usize,
+            )
+        }
         None => Discard::Detect {
             max: count_opt(
                 &r.max_discard_revolutions,
                 "response.max_discard_revolutions",
                 1,
+                MAX_REVOLUTIONS,
                 400,
             )? as usize,
             tol: match &r.steady_state_tol {
@@ -388,17 +394,28 @@ pub(super) fn parse(
             Some(s) => cx.in_range(s, "response.steps_per_period", 4.0, 1e4)?,
             None => 20.0,
         },
-        record_revolutions: count_opt(&r.record_revolutions, "response.record_revolutions", 1, 16)?
-            as usize,
+        record_revolutions: count_opt(
+            &r.record_revolutions,
+            "response.record_revolutions",
+            1,
+            MAX_REVOLUTIONS,
+            16,
+        )? as usize,
         discard,
         window,
         band_max_hz: match &r.band_max_hz {
             Some(b) => Some(cx.positive(b, "response.band_max_hz")?),
             None => None,
         },
-        mesh_harmonics: count_opt(&r.mesh_harmonics, "response.mesh_harmonics", 1, 5)?,
-        sidebands: count_opt(&r.sidebands, "response.sidebands", 1, 6)?,
-        peaks: count_opt(&r.peaks, "response.peaks", 1, 20)? as usize,
+        mesh_harmonics: count_opt(
+            &r.mesh_harmonics,
+            "response.mesh_harmonics",
+            1,
+            MAX_LABELS,
+            5,
+        )?,
+        sidebands: count_opt(&r.sidebands, "response.sidebands", 1, MAX_LABELS, 6)?,
+        peaks: count_opt(&r.peaks, "response.peaks", 1, MAX_PEAKS, 20)? as usize,
         measurement_noise_rel: match &r.measurement_noise_rel {
             Some(x) => non_negative(cx, x, "response.measurement_noise_rel")?,
             None => 0.0,

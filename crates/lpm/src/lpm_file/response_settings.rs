@@ -14,13 +14,13 @@
 //! damping_ratio = 0.02         #   (rayleigh_alpha_per_s, rayleigh_beta_s: C = αM + βK_mean)
 //! contact = "single_sided"     # default; "linear" lets mesh springs carry tension
 //! steps_per_period = 20        # default: steps per period of the highest natural frequency
-//! record_revolutions = 16      # default: recorded (FFT, TSA) revolutions after the transient
+//! record_revolutions = 16      # default: recorded (FFT, TSA) revolutions after the transient (≤ 100,000)
 //! # discard_revolutions = 40   # default: detect the steady state (steady_state_tol = 1e-9, max_discard_revolutions = 400)
 //! window = "hann"              # default; "flattop", "rectangular"
 //! # band_max_hz = 10000.0      # default: max(5 × highest mesh frequency, 1.1 × highest natural frequency), ≤ Nyquist
-//! mesh_harmonics = 5           # default: harmonics whose sidebands are labelled (every harmonic in the band is)
-//! sidebands = 6                # default: labelled sidebands per side; SER uses them
-//! peaks = 20                   # default: peaks listed per signal
+//! mesh_harmonics = 5           # default: harmonics whose sidebands are labelled (≤ 100; every harmonic in the band is)
+//! sidebands = 6                # default: labelled sidebands per side (≤ 100); SER uses them
+//! peaks = 20                   # default: peaks listed per signal (≤ 1000)
 //! measurement_noise_rel = 0.0  # default: white Gaussian noise, rms = this × healthy RMS of each signal
 //! noise_seed = 1
 //! monitor_signals = ["g3.ay"]  # default: <pinion of cracked_mesh>.ay and <cracked_mesh>.dte; plotted
@@ -39,6 +39,19 @@
 
 use crate::spectrum::Window;
 use std::collections::BTreeMap;
+
+/// Upper bound of `discard_revolutions`, `max_discard_revolutions` and `record_revolutions`:
+/// each revolution is `steps_per_revolution` Newmark steps (some thousands at about a
+/// microsecond each), so 100,000 revolutions are minutes of work per case. The memory the record
+/// needs is bounded on its own before a case runs ([`crate::response::budget`]).
+pub const MAX_REVOLUTIONS: i64 = 100_000;
+
+/// Upper bound of `mesh_harmonics` and `sidebands` (labels of the spectra: beyond 100 a label
+/// falls past any band the step rule resolves).
+pub const MAX_LABELS: i64 = 100;
+
+/// Upper bound of `peaks` (peaks listed per signal in `response.json`).
+pub const MAX_PEAKS: i64 = 1000;
 
 /// Damping model of the response.
 #[derive(Debug, Clone, PartialEq)]

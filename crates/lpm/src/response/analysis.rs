@@ -322,6 +322,28 @@ pub struct MonitorOut {
     pub indicators: Indicators,
 }
 
+/// The operating sweep's points `(torque N·m, speed rpm)` (the torques at the operating speed,
+/// then the speeds at the operating torque) and the crack depths run at each: healthy and the
+/// sweep's crack (default: the deepest of `depths`).
+pub(super) fn operating_points(
+    dm: &DynamicModel,
+    sw: &OperatingSweep,
+    depths: &[f64],
+) -> (Vec<(f64, f64)>, Vec<f64>) {
+    let s = &dm.settings;
+    let crack = sw
+        .crack_depth_m
+        .unwrap_or_else(|| depths.iter().copied().fold(0.0, f64::max));
+    let mut points: Vec<(f64, f64)> = sw.torques_n_m.iter().map(|&t| (t, s.speed_rpm)).collect();
+    points.extend(sw.speeds_rpm.iter().map(|&n| (s.torque_n_m, n)));
+    let case_depths = if crack > 0.0 {
+        vec![0.0, crack]
+    } else {
+        vec![0.0]
+    };
+    (points, case_depths)
+}
+
 /// The operating sweep: the torque list at the nominal speed and the speed list at the nominal
 /// torque, each point healthy and with the crack `sweep.crack_depth_m` (default: the deepest of
 /// `depths`, none if that is 0).
@@ -330,17 +352,7 @@ pub fn operating_sweep(
     sw: &OperatingSweep,
     depths: &[f64],
 ) -> Result<Vec<OperatingPoint>, LpmError> {
-    let s = &dm.settings;
-    let crack = sw
-        .crack_depth_m
-        .unwrap_or_else(|| depths.iter().copied().fold(0.0, f64::max));
-    let mut points: Vec<(f64, f64)> = sw.torques_n_m.iter().map(|&t| (t, s.speed_rpm)).collect();
-    points.extend(sw.speeds_rpm.iter().map(|&n| (s.torque_n_m, n)));
-    let case_depths: Vec<f64> = if crack > 0.0 {
-        vec![0.0, crack]
-    } else {
-        vec![0.0]
-    };
+    let (points, case_depths) = operating_points(dm, sw, depths);
     let runs: Vec<Vec<CaseRaw>> = points
         .par_iter()
         .map(|&(t, n)| {

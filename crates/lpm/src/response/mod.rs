@@ -26,6 +26,7 @@
 //!    `DTE_j = s_j Δ_j` (mesh compression along the line of action, m) and mesh force.
 
 pub mod analysis;
+pub mod budget;
 pub mod case;
 pub mod damage;
 pub mod damping;
@@ -96,6 +97,7 @@ pub fn run_sweep(
     let dm = DynamicModel::new(lpm_file, stiffness, req.cracked_mesh.as_deref())?;
     let depths = dm.depths(req);
     let s = &dm.settings;
+    budget::check(&dm, &planned_cases(&dm, req, &depths))?;
     let raws: Vec<CaseRaw> = depths
         .par_iter()
         .map(|&d| dm.run_case(d, s.speed_rpm, s.torque_n_m))
@@ -111,4 +113,18 @@ pub fn run_sweep(
         None
     };
     Ok(report::assemble(&dm, &raws, cases, damage, operating))
+}
+
+/// Every case `(crack depth m, speed rpm)` [`run_sweep`] will run: the crack depths at the
+/// operating speed, then (with the operating sweep) the healthy and cracked case at each sweep
+/// point ([`analysis::operating_sweep`]).
+fn planned_cases(dm: &DynamicModel, req: &SweepRequest, depths: &[f64]) -> Vec<(f64, f64)> {
+    let mut cases: Vec<(f64, f64)> = depths.iter().map(|&d| (d, dm.settings.speed_rpm)).collect();
+    if let (true, Some(sw)) = (req.operating_sweep, &dm.settings.sweep) {
+        let (points, case_depths) = analysis::operating_points(dm, sw, depths);
+        for (_, n) in points {
+            cases.extend(case_depths.iter().map(|&d| (d, n)));
+        }
+    }
+    cases
 }
