@@ -11,20 +11,34 @@
 //! - LPM file: an `Ok` builds, solves its modes, energy shares and Campbell diagram, all finite
 //!   (or a solver `Err`);
 //! - gear file: an `Ok` generates every stage's gear pair (or an `Err`);
-//! - components file: the reader's checks only (its FE runs take seconds each).
+//! - components file: the reader's checks only (its FE runs take seconds each);
+//! - rig file `pipelines/back_to_back.toml` (with string poisons too: empty and unknown names,
+//!   empty and doubled name lists): `gearfe run --check` exits 0 or with a message, never a
+//!   panic;
+//! - static case files `pipelines/static/*.toml` (on the coarsest mesh of each geometry,
+//!   `tests/data/`, as the check is of the inputs, not of accuracy): `gearfe static` either fails with a message
+//!   and writes nothing, or writes a result whose every number is finite.
+//!
+//! The binary's runs are bounded: each gets [`CASE_LIMIT`] (some hundred times what any of them
+//! takes) and one still running then is a hang, reported as a failure.
 //!
 //! A failure lists the field paths and values that broke it.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
+use std::time::Duration;
 use toml::Value;
+
+/// The most time one run of the binary may take before it counts as a hang.
+const CASE_LIMIT: Duration = Duration::from_secs(60);
 
 fn root() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
 }
 
-/// The poison values for a float leaf and for an integer leaf.
-fn poisons(v: &Value) -> Vec<Value> {
+/// The poison values for a float leaf and for an integer leaf, and with `names` for a string
+/// (empty, unknown) and an array of strings (empty, first entry twice).
+fn poisons(v: &Value, names: bool) -> Vec<Value> {
     let mut p: Vec<Value> = match v {
         Value::Float(_) => [
             0.0,
@@ -40,17 +54,28 @@ fn poisons(v: &Value) -> Vec<Value> {
         Value::Integer(_) => [0, -1, 100_000_000, 4_000_000_000, i64::MAX]
             .map(Value::Integer)
             .to_vec(),
+        Value::String(_) if names => {
+            return ["", "no_such_name"]
+                .map(|x| Value::String(x.into()))
+                .to_vec()
+        }
+        Value::Array(a) if names && a.first().is_some_and(Value::is_str) => {
+            let mut twice = a.clone();
+            twice.push(a[0].clone());
+            return vec![Value::Array(Vec::new()), Value::Array(twice)];
+        }
         _ => return Vec::new(),
     };
     p.push(Value::String("x".into()));
     p
 }
 
-/// Every mutant of `doc`: (what was changed, the mutated document).
-fn mutants(doc: &Value) -> Vec<(String, Value)> {
+/// Every mutant of `doc`: (what was changed, the mutated document); `names` adds the string
+/// poisons of [`poisons`].
+fn mutants(doc: &Value, names: bool) -> Vec<(String, Value)> {
     let mut out = Vec::new();
     walk(doc, &mut Vec::new(), &mut |path, v| {
-        for p in poisons(v) {
+        for p in poisons(v, names) {
             let mut m = doc.clone();
             *at(&mut m, path) = p.clone();
             out.push((format!("{} = {p}", path.join(".")), m));
@@ -103,7 +128,7 @@ fn at<'a>(v: &'a mut Value, path: &[String]) -> &'a mut Value {
 fn run(file: &str, check: impl Fn(&str) -> Result<(), String>) -> (usize, Vec<String>) {
     let text = std::fs::read_to_string(root().join(file)).expect("committed part file");
     let doc: Value = toml::from_str(&text).expect("the committed file parses");
-    let all = mutants(&doc);
+    let all = mutants(&doc, false);
     let mut bad = Vec::new();
     for (what, m) in &all {
         let t = toml::to_string(m).expect("a mutant serializes");
@@ -187,4 +212,154 @@ fn components_file_mutants_end_in_a_result_or_an_error() {
         Ok(())
     });
     assert_none_broke(outcome, 300);
+}
+
+/// Runs `gearfe ARGS` on every mutant of `doc` (written to `dir`, one file per mutant, after
+/// `prepare` made its paths absolute) and returns the count and the mutants that panicked, hung
+/// or failed `check(output, mutant file)`.
+fn run_binary(
+    file: &str,
+    names: bool,
+    prepare: impl Fn(&mut Value),
+    args: impl Fn(&Path, &Path) -> Vec<String> + Sync,
+    check: impl Fn(&std::process::Output, &Path) -> Result<(), String> + Sync,
+) -> (usize, Vec<String>) {
+    let text = std::fs::read_to_string(root().join(file)).expect("committed input file");
+    let mut doc: Value = toml::from_str(&text).expect("the committed file parses");
+    prepare(&mut doc);
+    let all = mutants(&doc, names);
+    let dir = gearfe_e2e::scratch(&format!("mutations_{}", file.replace('/', "_")));
+    let (tx, rx) = std::sync::mpsc::channel();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|sc| {
+        for _ in 0..2 {
+            let (tx, next, all, dir, args, check) = (tx.clone(), &next, &all, &dir, &args, &check);
+            sc.spawn(move || loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((what, m)) = all.get(i) else { break };
+                let case = dir.join(format!("m{i}.toml"));
+                let out = dir.join(format!("m{i}.out"));
+                std::fs::write(&case, toml::to_string(m).expect("a mutant serializes"))
+                    .expect("scratch write");
+                let r = gearfe_e2e::output_within(
+                    gearfe_e2e::gearfe().args(args(&case, &out)),
+                    CASE_LIMIT,
+                )
+                .and_then(|o| {
+                    let err = String::from_utf8_lossy(&o.stderr);
+                    if err.contains("panicked") || o.status.code() == Some(101) {
+                        return Err(format!("panicked: {err}"));
+                    }
+                    if !o.status.success() && err.trim().is_empty() {
+                        return Err("failed without a message".into());
+                    }
+                    check(&o, &out)
+                });
+                if let Err(e) = r {
+                    let _ = tx.send(format!("{file}: {what}: {e}"));
+                }
+            });
+        }
+    });
+    drop(tx);
+    let mut bad: Vec<String> = rx.iter().collect();
+    bad.sort();
+    (all.len(), bad)
+}
+
+/// `parts.*` of the rig file made absolute, so a mutant works from the scratch folder.
+fn absolute_parts(doc: &mut Value) {
+    let dir = root().join("pipelines");
+    if let Some(Value::Table(parts)) = doc.get_mut("parts") {
+        for (_, v) in parts.iter_mut() {
+            if let Value::String(p) = v {
+                let abs = dir.join(p.as_str()).display().to_string();
+                *p = abs;
+            }
+        }
+    }
+}
+
+#[test]
+fn rig_file_mutants_end_in_a_check_or_an_error() {
+    let outcome = run_binary(
+        "pipelines/back_to_back.toml",
+        true,
+        absolute_parts,
+        |case, _| vec!["run".into(), "--check".into(), case.display().to_string()],
+        |o, _| {
+            let text = String::from_utf8_lossy(&o.stdout);
+            if o.status.success() && !text.contains("consistent") {
+                return Err(format!("exit 0 without the check's verdict: {text}"));
+            }
+            Ok(())
+        },
+    );
+    assert_none_broke(outcome, 40);
+}
+
+/// Every number of a JSON value is finite (serde_json writes a non-finite one as null).
+fn json_finite(v: &serde_json::Value, path: &str) -> Result<(), String> {
+    match v {
+        serde_json::Value::Null => Err(format!("{path} is null")),
+        serde_json::Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => {
+            Err(format!("{path} = {n}"))
+        }
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .try_for_each(|(i, x)| json_finite(x, &format!("{path}[{i}]"))),
+        serde_json::Value::Object(o) => o
+            .iter()
+            .try_for_each(|(k, x)| json_finite(x, &format!("{path}.{k}"))),
+        _ => Ok(()),
+    }
+}
+
+#[test]
+fn static_case_mutants_end_in_a_finite_result_or_an_error() {
+    for (file, coarse) in [
+        (
+            "pipelines/static/cantilever.toml",
+            "tests/data/cantilever_tet10_h100.msh",
+        ),
+        (
+            "pipelines/static/thick_cylinder.toml",
+            "meshes/verification/thick_cylinder_tri6.msh",
+        ),
+        (
+            "pipelines/static/shaft_torsion.toml",
+            "tests/data/shaft_tet10_h020.msh",
+        ),
+    ] {
+        let outcome = run_binary(
+            file,
+            false,
+            |doc| {
+                doc["mesh"] = Value::String(root().join(coarse).display().to_string());
+            },
+            |case, out| {
+                let _ = std::fs::remove_file(out);
+                vec![
+                    "static".into(),
+                    case.display().to_string(),
+                    "--out".into(),
+                    out.display().to_string(),
+                ]
+            },
+            |o, out| {
+                if !o.status.success() {
+                    return match out.exists() {
+                        true => Err("failed, yet wrote its result".into()),
+                        false => Ok(()),
+                    };
+                }
+                let text = std::fs::read_to_string(out).map_err(|e| format!("exit 0, {e}"))?;
+                let v: serde_json::Value =
+                    serde_json::from_str(&text).map_err(|e| format!("result: {e}"))?;
+                json_finite(&v, "result")
+            },
+        );
+        assert_none_broke(outcome, 25);
+    }
 }

@@ -367,6 +367,18 @@ fn rig_file_errors_name_the_field() {
             ),
             "fe.stages: `stage1` is named twice",
         ),
+        // Found by the rig file's mutation harness (tests/tests/input_mutations.rs).
+        (
+            text.replace(
+                "default = [\"NJ306\", \"NJ308\"]",
+                "default = [\"NJ306\", \"NJ308\", \"NJ306\"]",
+            ),
+            "fe.bearing_fe.default: `NJ306` is named twice",
+        ),
+        (
+            text.replace("gmsh = \"gmsh\"", "gmsh = \"\""),
+            "fe.gmsh is empty",
+        ),
     ];
     for (i, (t, needle)) in cases.iter().enumerate() {
         let f = dir.join(format!("pipelines/bad_{i}.toml"));
@@ -384,7 +396,26 @@ fn rig_file_errors_name_the_field() {
             err.contains(&format!("bad_{i}.toml")) && err.contains(needle),
             "case {i}: `{err}` lacks `{needle}`"
         );
+        // `--check` finds the same, and so before any work.
+        let o = gearfe().args(["run", "--check"]).arg(&f).output().unwrap();
+        let check = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            !o.status.success() && check.contains(needle),
+            "case {i}: --check: `{check}`"
+        );
     }
+    // The committed rig passes the check, which writes nothing (not even the out folder).
+    let out = dir.join("check_out");
+    let o = gearfe()
+        .args(["run", "--check"])
+        .arg(&rig)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("consistent"));
+    assert!(!out.exists());
 }
 
 /// Every file under `dir` whose name ends with `.tmp`.

@@ -48,6 +48,10 @@ pub struct Args {
     /// Recompute the stiffnesses even when the cache says nothing changed.
     #[arg(long)]
     pub force: bool,
+    /// Only read and check the rig file and its part files (every range, name and cross
+    /// reference), then stop: no mesh is made or read, nothing is written.
+    #[arg(long)]
+    pub check: bool,
 }
 
 impl Default for Args {
@@ -59,6 +63,7 @@ impl Default for Args {
             out: PathBuf::from("results"),
             level: None,
             force: false,
+            check: false,
         }
     }
 }
@@ -90,6 +95,16 @@ const DERIVED_DIRS: [&str; 3] = ["modes_paper", "modes_fe", "spectrum"];
 /// fails after that point leaves no marker, only this run's results of the steps that
 /// finished, and says so in its error.
 pub fn run(args: Args) -> Result<(), String> {
+    if args.check {
+        let rig = rig::Rig::load(&args.rig_file, args.level.as_deref())?;
+        println!(
+            "{}: {} (level {}): the rig file and its parts are consistent",
+            args.rig_file.display(),
+            rig.name,
+            rig.level
+        );
+        return Ok(());
+    }
     let out = args.out.clone();
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut t = Timings(Vec::new());

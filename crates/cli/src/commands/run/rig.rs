@@ -82,14 +82,17 @@ fn tidy(p: &Path) -> PathBuf {
 }
 
 /// Every bearing that `fe.bearing_fe.<level>` names is a bearing of the components file with an
-/// `fe` model.
+/// `fe` model, named once.
 fn check_bearing_fe(
     c: &ComponentsFile,
     file: &Path,
     level: &str,
     names: &[String],
 ) -> Result<(), String> {
-    for n in names {
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(format!("fe.bearing_fe.{level}: `{n}` is named twice"));
+        }
         match c.bearings.iter().find(|b| &b.name == n) {
             None => {
                 return Err(format!(
@@ -219,6 +222,9 @@ impl Rig {
                 o.input_gear,
                 self.lpm_file.display()
             ));
+        }
+        if self.gmsh.trim().is_empty() {
+            return Err("fe.gmsh is empty: name the gmsh program (e.g. \"gmsh\")".into());
         }
         if self.stages.is_empty() {
             return Err("fe.stages is empty: name at least one stage of the gear file".into());
