@@ -487,3 +487,53 @@ fn a_failed_run_leaves_no_mixed_results() {
     assert!(out.join("report.md").is_file() && out.join("spectrum/response.json").is_file());
     assert_eq!(temporaries(&out), Vec::<PathBuf>::new());
 }
+
+/// Issue 17: paths may point at any file of the machine; a file that is not what it should be
+/// is named, with the line, and its content is not printed. The rig file itself, each part of
+/// it, and a static case's mesh.
+#[test]
+fn a_foreign_file_is_named_not_quoted() {
+    let dir = scratch("foreign_file");
+    let foreign = dir.join("passwd");
+    std::fs::write(&foreign, "root:x:0:0:secret-token:/root:/bin/bash\n").unwrap();
+    let rig_text =
+        std::fs::read_to_string(gearfe_e2e::root().join("pipelines/back_to_back.toml")).unwrap();
+    let pipelines = gearfe_e2e::root().join("pipelines");
+    let mut runs: Vec<Vec<std::ffi::OsString>> =
+        vec![vec!["run".into(), "--check".into(), foreign.clone().into()]];
+    for part in ["gears", "components", "lpm"] {
+        let mut doc: toml::Value = toml::from_str(&rig_text).unwrap();
+        for (k, v) in doc["parts"].as_table_mut().unwrap().iter_mut() {
+            let p = if k == part {
+                foreign.clone()
+            } else {
+                pipelines.join(v.as_str().unwrap())
+            };
+            *v = toml::Value::String(p.display().to_string());
+        }
+        let f = dir.join(format!("rig_{part}.toml"));
+        std::fs::write(&f, toml::to_string(&doc).unwrap()).unwrap();
+        runs.push(vec!["run".into(), "--check".into(), f.into()]);
+    }
+    let case = dir.join("case.toml");
+    std::fs::write(
+        &case,
+        "mesh = \"passwd\"\nanalysis = \"3d\"\n[material]\nyoungs_modulus = 200e9\n\
+         poisson_ratio = 0.3\n[[fix]]\ngroup = \"a\"\n",
+    )
+    .unwrap();
+    runs.push(vec!["static".into(), case.into()]);
+    for args in runs {
+        let o = gearfe().args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "{args:?}");
+        assert!(
+            err.contains(&*foreign.display().to_string()),
+            "{args:?}: {err}"
+        );
+        assert!(
+            !err.contains("secret-token") && !err.contains("root:x"),
+            "{args:?}: {err}"
+        );
+    }
+}

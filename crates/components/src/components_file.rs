@@ -214,8 +214,12 @@ impl ComponentsFile {
 
     /// Parses and checks TOML text; `file` names it in errors.
     pub fn parse(text: &str, file: &str) -> Result<ComponentsFile, ComponentsError> {
-        let c: ComponentsFile = toml::from_str(text)
-            .map_err(|e| ComponentsError::input(file, e.to_string().trim_end().to_string()))?;
+        let c: ComponentsFile = toml::from_str(text).map_err(|e| {
+            ComponentsError::input(
+                gearfe_fem::case::toml_location(file, text, &e),
+                e.message().trim().to_string(),
+            )
+        })?;
         c.check(file)?;
         Ok(c)
     }

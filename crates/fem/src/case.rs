@@ -187,17 +187,25 @@ fn line_of(text: &str, offset: usize) -> usize {
     text[..o].matches('\n').count() + 1
 }
 
+/// Where a TOML reader's error is, `FILE:LINE` (or `FILE` without a span); the message to go
+/// with it is `e.message()`, without the line itself: an input path may point at any file of
+/// the machine, whose content an error should not print. Shared by the readers of the case
+/// file, the gear file, the components file and the rig file.
+pub fn toml_location(file: &str, text: &str, e: &toml::de::Error) -> String {
+    match e.span() {
+        Some(s) => format!("{file}:{}", line_of(text, s.start)),
+        None => file.to_string(),
+    }
+}
+
 /// Reads and parses a case file and checks every number in it; errors name the file, the
 /// line and the field.
 pub fn read_case(path: &Path) -> Result<StaticCase, String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("{}: cannot read the case file: {e}", path.display()))?;
     let mut case: StaticCase = toml::from_str(&text).map_err(|e| {
-        let line = e.span().map(|s| line_of(&text, s.start));
-        match line {
-            Some(l) => format!("{}:{l}: {}", path.display(), e.message()),
-            None => format!("{}: {}", path.display(), e.message()),
-        }
+        let at = toml_location(&path.display().to_string(), &text, &e);
+        format!("{at}: {}", e.message().trim())
     })?;
     case.text = text;
     case.validate()

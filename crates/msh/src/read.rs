@@ -83,7 +83,9 @@ pub fn parse(bytes: &[u8], file_label: &str) -> Result<Mesh> {
     b.finish(&c)
 }
 
-/// Reads `$MeshFormat … $EndMeshFormat`, leaving the cursor in the right encoding.
+/// Reads `$MeshFormat … $EndMeshFormat`, leaving the cursor in the right encoding. A file that
+/// does not start with it is not a mesh, and its content is not quoted: a mesh path may point at
+/// any file of the machine.
 fn mesh_format(c: &mut Cursor) -> Result<Format> {
     match c.token() {
         Some((_, b"$MeshFormat")) => {}
@@ -91,10 +93,7 @@ fn mesh_format(c: &mut Cursor) -> Result<Format> {
             let at = other.map_or(0, |(p, _)| p);
             return Err(c.error_at(
                 at,
-                format!(
-                    "expected `$MeshFormat` at the start of a gmsh mesh file, found {}",
-                    Cursor::found(other.map(|(_, t)| t))
-                ),
+                "not a gmsh mesh file: expected `$MeshFormat` at the start".to_string(),
             ));
         }
     }

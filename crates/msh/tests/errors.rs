@@ -11,7 +11,7 @@ const CASES: &[(&str, Location, &str)] = &[
     (
         "bad_no_meshformat.msh",
         Location::Line(1),
-        "expected `$MeshFormat` at the start",
+        "not a gmsh mesh file: expected `$MeshFormat` at the start",
     ),
     (
         "bad_version_30.msh",
@@ -164,4 +164,21 @@ fn binary_msh22_and_unknown_file_types_are_refused_with_the_supported_list() {
         e.starts_with("x.msh:2: expected file type 0 (ASCII) or 1 (binary), found 2"),
         "{e}"
     );
+}
+
+/// Issue 17: a mesh path may point at any file of the machine; the message names the file and
+/// says it is not a mesh, without quoting a line of it.
+#[test]
+fn a_foreign_file_is_named_not_quoted() {
+    let dir = std::env::temp_dir().join(format!("gearfe_msh_foreign_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("passwd.msh");
+    std::fs::write(&f, "root:x:0:0:secret-token:/root:/bin/bash\n").unwrap();
+    let e = read(&f).unwrap_err().to_string();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        e.contains("passwd.msh") && e.contains("not a gmsh mesh file"),
+        "{e}"
+    );
+    assert!(!e.contains("secret-token") && !e.contains("root:x"), "{e}");
 }

@@ -143,8 +143,8 @@ impl GearFile {
     pub fn from_toml(text: &str, label: &str) -> Result<GearFile> {
         let file: defaults::DefaultsFile =
             toml::from_str(text).map_err(|e| GeometryError::PartFile {
-                path: label.to_string(),
-                reason: e.to_string(),
+                path: gearfe_fem::case::toml_location(label, text, &e),
+                reason: e.message().trim().to_string(),
             })?;
         let file = file.expand(label)?;
         for (i, st) in file.stage.iter().enumerate() {

@@ -296,9 +296,15 @@ fn errors_name_the_file_and_the_field() {
             "case {i}: `{e}` lacks `{needle}`"
         );
     }
-    // the level's field, as the parser shows it
-    let e = GearFile::from_toml(&cases[3].0, "my_gears.toml")
+    // the level's line, without the line's text (a part file path may point at any file)
+    let t = &cases[3].0;
+    let line = t[..t.find("refine = \"medium\"").unwrap()]
+        .matches('\n')
+        .count()
+        + 1;
+    let e = GearFile::from_toml(t, "my_gears.toml")
         .unwrap_err()
         .to_string();
-    assert!(e.contains("refine = \"medium\""), "{e}");
+    assert!(e.starts_with(&format!("my_gears.toml:{line}: ")), "{e}");
+    assert!(!e.contains("refine = \"medium\""), "{e}");
 }

@@ -147,7 +147,10 @@ impl Rig {
     pub fn load(path: &Path, level: Option<&str>) -> Result<Rig, String> {
         let name = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
-        let t: RigToml = toml::from_str(&text).map_err(|e| format!("{name}: {e}"))?;
+        let t: RigToml = toml::from_str(&text).map_err(|e| {
+            let at = gearfe_fem::case::toml_location(&name, &text, &e);
+            format!("{at}: {}", e.message().trim())
+        })?;
         let dir = path.parent().unwrap_or(Path::new("."));
         let gears_file = tidy(&dir.join(&t.parts.gears));
         let components_file = tidy(&dir.join(&t.parts.components));
