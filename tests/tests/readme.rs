@@ -25,8 +25,15 @@ fn readme_opens_with_the_main_job_and_the_test_command() {
         "the default rig file of `cargo run --release`"
     );
     let ci = std::fs::read_to_string(root().join(".ci/run")).unwrap();
+    // The command as it stands, or piped on (to keep its log) with nothing added to it.
+    let calls = |l: &str| {
+        let t = l.trim();
+        t == lines[1]
+            || t.strip_prefix(lines[1])
+                .is_some_and(|rest| rest.starts_with(" 2>&1 |") || rest.starts_with(" |"))
+    };
     assert!(
-        ci.lines().any(|l| l.trim() == lines[1]),
+        ci.lines().any(calls),
         ".ci/run must call the README's test command"
     );
 }
