@@ -10,6 +10,7 @@ use gearfe_gear::fe::mesh_tooth::load_positions;
 use gearfe_gear::fe::tooth::{tooth_stiffness, SectionSpec};
 use gearfe_gear::geometry::config::GearFile;
 use std::path::PathBuf;
+use std::sync::OnceLock;
 
 fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../meshes/gears")
@@ -131,8 +132,16 @@ fn three_d_on(p: &GearFile, msh: &str, load: LineLoad, half: bool) -> HelicalToo
     helical_tooth_3d(p, m, &mesh, load, half).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn three_d(p: &GearFile, load: LineLoad) -> HelicalTooth3d {
-    three_d_on(p, MSH, load, false)
+/// The committed 3-D sector under `load` on whole strips, solved once per test binary for
+/// both directions (three tests read each).
+fn three_d(p: &GearFile, load: LineLoad) -> &'static HelicalTooth3d {
+    static NORMAL: OnceLock<HelicalTooth3d> = OnceLock::new();
+    static TRANSVERSE: OnceLock<HelicalTooth3d> = OnceLock::new();
+    let cell = match load {
+        LineLoad::FlankNormal => &NORMAL,
+        LineLoad::Transverse => &TRANSVERSE,
+    };
+    cell.get_or_init(|| three_d_on(p, MSH, load, false))
 }
 
 /// Issue 4: the measure leaves out the local indentation under the strip, so halving the
