@@ -127,6 +127,74 @@ pub(super) fn master_segments(model: &Model, name: &str) -> Result<Vec<Segment>,
     Ok(out)
 }
 
+/// The master segments of a pair binned on a uniform grid: [`SegmentGrid::near`] lists, in
+/// increasing index, every segment whose projection of a point can lie within the search
+/// distance (a superset: the others are never accepted), so that a slave node is projected on
+/// its neighbourhood only and not on the whole master (whose graded raceway has thousands of
+/// segments).
+///
+/// Bound: a segment lies in the disc of centre c (its nodes' mean) and radius 1.5 r (r its
+/// nodes' largest distance from c), since `x(ξ) − c = Σ N_a(ξ) (x_a − c)` and Σ|N_a(ξ)| ≤ 1.25
+/// for |ξ| ≤ 1 + 1e-9 (line3; 1 for line2). A point farther than `search + 1.5 r` from c is
+/// farther than `search` from every point of the segment.
+struct SegmentGrid {
+    cell: f64,
+    bins: HashMap<(i64, i64), Vec<usize>>,
+}
+
+impl SegmentGrid {
+    fn new(model: &Model, segs: &[Segment], search: f64) -> SegmentGrid {
+        let reach: Vec<([f64; 2], f64)> = segs
+            .iter()
+            .map(|s| {
+                let xs: Vec<[f64; 3]> = s.nodes.iter().map(|&n| model.mesh.nodes[n]).collect();
+                let k = xs.len() as f64;
+                let c = [
+                    xs.iter().map(|x| x[0]).sum::<f64>() / k,
+                    xs.iter().map(|x| x[1]).sum::<f64>() / k,
+                ];
+                let r = xs
+                    .iter()
+                    .map(|x| (x[0] - c[0]).hypot(x[1] - c[1]))
+                    .fold(0.0, f64::max);
+                // Relative and absolute margins for the round-off of the distance tests.
+                (c, (search.max(0.0) + 1.5 * r) * (1.0 + 1e-9) + 1e-15)
+            })
+            .collect();
+        // Cell: twice the mean reach (a segment then spans a few cells).
+        let mean = reach.iter().map(|r| r.1).sum::<f64>() / reach.len().max(1) as f64;
+        let cell = if mean.is_finite() && mean > 0.0 {
+            2.0 * mean
+        } else {
+            1.0
+        };
+        let mut bins: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+        for (k, (c, r)) in reach.iter().enumerate() {
+            let lo = [((c[0] - r) / cell).floor(), ((c[1] - r) / cell).floor()];
+            let hi = [((c[0] + r) / cell).floor(), ((c[1] + r) / cell).floor()];
+            if !(lo.iter().chain(&hi).all(|v| v.is_finite())) {
+                continue;
+            }
+            for ix in lo[0] as i64..=hi[0] as i64 {
+                for iy in lo[1] as i64..=hi[1] as i64 {
+                    bins.entry((ix, iy)).or_default().push(k);
+                }
+            }
+        }
+        SegmentGrid { cell, bins }
+    }
+
+    /// The segments that may hold a projection of `p` within the search distance (increasing
+    /// index).
+    fn near(&self, p: [f64; 3]) -> &[usize] {
+        let key = (
+            (p[0] / self.cell).floor() as i64,
+            (p[1] / self.cell).floor() as i64,
+        );
+        self.bins.get(&key).map_or(&[], Vec::as_slice)
+    }
+}
+
 /// The potential contact points of one pair.
 pub(super) fn pair_points(
     model: &Model,
@@ -136,11 +204,12 @@ pub(super) fn pair_points(
     let g = model.group(&pair.slave, &[1], "a contact slave surface")?;
     let nodes = model.group_nodes(g)?;
     let w = crate::loads::facet_weights(model, g, &nodes)?;
+    let grid = SegmentGrid::new(model, &segs, pair.search_distance);
     let mut pts = Vec::new();
     for (i, &s) in nodes.iter().enumerate() {
         let p = model.mesh.nodes[s];
         let mut best: Option<(f64, ContactPoint)> = None;
-        for seg in &segs {
+        for seg in grid.near(p).iter().map(|&k| &segs[k]) {
             if seg.nodes.contains(&s) {
                 continue;
             }
