@@ -148,6 +148,37 @@ impl Factor {
     }
 }
 
+/// The parts of a simplicial factor `P K Pᵀ = L Lᵀ` ([`Factor::simplicial`]).
+pub(crate) struct Simplicial<'a> {
+    /// `fwd[i]`: the original unknown at position i of the ordering (`None`: identity).
+    pub fwd: Option<&'a [usize]>,
+    /// L, column by column (CSC), the diagonal entry first in each column.
+    pub col_ptr: &'a [usize],
+    pub row_idx: &'a [usize],
+    pub values: &'a [f64],
+}
+
+impl Factor {
+    /// L and P of a simplicial factor (faer's choice for sparse, e.g. 2-D, systems), for a
+    /// solver of many right-hand sides of its own (`contact::condensed`); `None` when the
+    /// factor is supernodal.
+    pub(crate) fn simplicial(&self) -> Option<Simplicial<'_>> {
+        let SymbolicCholeskyRaw::Simplicial(sim) = self.symbolic.raw() else {
+            return None;
+        };
+        let f = sim.factor();
+        if f.col_nnz().is_some() {
+            return None;
+        }
+        Some(Simplicial {
+            fwd: self.symbolic.perm().map(|p| p.arrays().0),
+            col_ptr: f.col_ptr(),
+            row_idx: f.row_idx(),
+            values: &self.values,
+        })
+    }
+}
+
 /// Ordering and symbolic analysis of the lower-triangle pattern `a`.
 fn symbolic(
     a: SymbolicSparseColMatRef<'_, usize>,

@@ -11,6 +11,7 @@ use crate::error::FemError;
 use crate::loads::LoadCase;
 use crate::model::Model;
 use crate::solver::Factor;
+use nalgebra::DMatrix;
 
 /// B row of a contact point as (full DOF, coefficient).
 fn b_row(model: &Model, c: &ContactPoint) -> Vec<(usize, f64)> {
@@ -41,6 +42,141 @@ fn rigid_coefficient(c: &ContactPoint, ns: &[usize], d: [f64; 2]) -> f64 {
         w -= 1.0;
     }
     w * (c.normal[0] * d[0] + c.normal[1] * d[1])
+}
+
+/// Right-hand sides per block of the interleaved solve of [`compliance`] (a block of n × 16
+/// values, 6.4 MB at 50k unknowns, stays in cache while L streams past it twice).
+const BLOCK: usize = 16;
+
+/// The compliance `C = B K⁻¹ Bᵀ` of the contact rows (not yet symmetrised), by blocks of
+/// right-hand sides (X = K⁻¹ Bᵀ is never stored whole). With a simplicial factor the blocks
+/// are solved interleaved ([`solve_interleaved`]: one pass over L per block and direction,
+/// against one per 4 columns in faer's column-major solve), on the rayon pool; each column's
+/// arithmetic is faer's, so C is the same to the last bit either way.
+fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> DMatrix<f64> {
+    let nc = rows.len();
+    let n = system.n;
+    let starts: Vec<usize> = (0..nc).step_by(BLOCK).collect();
+    // The right-hand sides Bᵀ e_j of one block, in the reduced unknowns: rhs(q, jj).
+    let load = |j0: usize, nb: usize, put: &mut dyn FnMut(usize, usize, f64)| {
+        for jj in 0..nb {
+            for &(d, b) in &rows[j0 + jj] {
+                for &(q, c) in system.map.terms(d) {
+                    put(q, jj, c * b);
+                }
+            }
+        }
+    };
+    // Column j0 + jj of C from the block's solution x(q, jj).
+    let columns = |nb: usize, x: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
+        let mut out = vec![0.0; nc * nb];
+        for (i, row) in rows.iter().enumerate() {
+            for jj in 0..nb {
+                out[jj * nc + i] = row
+                    .iter()
+                    .map(|&(d, b)| {
+                        b * system
+                            .map
+                            .terms(d)
+                            .iter()
+                            .map(|&(q, c)| c * x(q, jj))
+                            .sum::<f64>()
+                    })
+                    .sum();
+            }
+        }
+        out
+    };
+    let blocks: Vec<Vec<f64>> = match factor.simplicial() {
+        Some(l) => {
+            use rayon::prelude::*;
+            starts
+                .par_iter()
+                .map(|&j0| {
+                    let nb = BLOCK.min(nc - j0);
+                    let mut x = vec![0.0; n * BLOCK];
+                    load(j0, nb, &mut |q, jj, v| x[q * BLOCK + jj] += v);
+                    solve_interleaved(&l, &mut x);
+                    columns(nb, &|q, jj| x[q * BLOCK + jj])
+                })
+                .collect()
+        }
+        None => starts
+            .iter()
+            .map(|&j0| {
+                let nb = BLOCK.min(nc - j0);
+                let mut x = faer::Mat::<f64>::zeros(n, nb);
+                load(j0, nb, &mut |q, jj, v| x[(q, jj)] += v);
+                factor.solve_in_place(&mut x, crate::parallelism());
+                columns(nb, &|q, jj| x[(q, jj)])
+            })
+            .collect(),
+    };
+    let mut cm = DMatrix::<f64>::zeros(nc, nc);
+    for (&j0, b) in starts.iter().zip(&blocks) {
+        for (jj, col) in b.chunks(nc).enumerate() {
+            cm.column_mut(j0 + jj).copy_from_slice(col);
+        }
+    }
+    cm
+}
+
+/// Solves `K x = b` for the [`BLOCK`] right-hand sides interleaved in `x` (x[q · BLOCK + k]:
+/// unknown q of column k) with the simplicial factor `P K Pᵀ = L Lᵀ`, in the operation order
+/// of faer's simplicial solve (per column: x_j ← x_j · (1/L_jj), then x_i ← x_i − L_ij x_j
+/// down column j; backwards x_j ← (x_j − Σ L_ij x_i) · (1/L_jj), the sum from the column's
+/// last entry up), so each column's result is faer's to the last bit.
+fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64]) {
+    const K: usize = BLOCK;
+    let n = l.col_ptr.len() - 1;
+    let mut y = vec![0.0; n * K];
+    match l.fwd {
+        Some(fwd) => {
+            for (i, &f) in fwd.iter().enumerate() {
+                y[i * K..(i + 1) * K].copy_from_slice(&x[f * K..(f + 1) * K]);
+            }
+        }
+        None => y.copy_from_slice(x),
+    }
+    for j in 0..n {
+        let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
+        let d = l.values[a].recip();
+        let mut xj = [0.0; K];
+        for (k, v) in xj.iter_mut().enumerate() {
+            *v = y[j * K + k] * d;
+        }
+        y[j * K..(j + 1) * K].copy_from_slice(&xj);
+        for p in a + 1..b {
+            let (i, lij) = (l.row_idx[p], l.values[p]);
+            let yi = &mut y[i * K..(i + 1) * K];
+            for k in 0..K {
+                yi[k] -= lij * xj[k];
+            }
+        }
+    }
+    for j in (0..n).rev() {
+        let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
+        let mut acc = [0.0; K];
+        for p in (a + 1..b).rev() {
+            let (i, lij) = (l.row_idx[p], l.values[p]);
+            let yi = &y[i * K..(i + 1) * K];
+            for k in 0..K {
+                acc[k] += lij * yi[k];
+            }
+        }
+        let d = l.values[a].recip();
+        for k in 0..K {
+            y[j * K + k] = (y[j * K + k] - acc[k]) * d;
+        }
+    }
+    match l.fwd {
+        Some(fwd) => {
+            for (i, &f) in fwd.iter().enumerate() {
+                x[f * K..(f + 1) * K].copy_from_slice(&y[i * K..(i + 1) * K]);
+            }
+        }
+        None => x.copy_from_slice(&y),
+    }
 }
 
 /// The contact problem condensed to the contact DOFs (and the floating bodies' translations).
@@ -94,40 +230,10 @@ impl<'a> Condensed<'a> {
                 pairs.iter().map(|p| &p.slave).collect::<Vec<_>>()
             )));
         }
-        let par = crate::parallelism();
         let u0 = crate::solve(system, factor, std::slice::from_ref(case)).remove(0);
         let rows: Vec<Vec<(usize, f64)>> = points.iter().map(|c| b_row(model, c)).collect();
         let nc = points.len();
-        // C = B K⁻¹ Bᵀ, by blocks of right-hand sides (X = K⁻¹ Bᵀ is never stored whole).
-        let mut cm = nalgebra::DMatrix::<f64>::zeros(nc, nc);
-        const BLOCK: usize = 64;
-        for j0 in (0..nc).step_by(BLOCK) {
-            let nb = BLOCK.min(nc - j0);
-            let mut x = faer::Mat::<f64>::zeros(system.n, nb);
-            for jj in 0..nb {
-                for &(d, b) in &rows[j0 + jj] {
-                    for &(q, c) in system.map.terms(d) {
-                        x[(q, jj)] += c * b;
-                    }
-                }
-            }
-            factor.solve_in_place(&mut x, par);
-            for (i, row) in rows.iter().enumerate() {
-                for jj in 0..nb {
-                    cm[(i, j0 + jj)] = row
-                        .iter()
-                        .map(|&(d, b)| {
-                            b * system
-                                .map
-                                .terms(d)
-                                .iter()
-                                .map(|&(q, c)| c * x[(q, jj)])
-                                .sum::<f64>()
-                        })
-                        .sum();
-                }
-            }
-        }
+        let cm = compliance(system, factor, &rows);
         let cm = (&cm + cm.transpose()) * 0.5;
         let gf: Vec<f64> = points
             .iter()
