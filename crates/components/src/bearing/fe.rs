@@ -174,7 +174,8 @@ pub fn fe_bearing_with(
     let mut infos = Vec::new();
     let mut outlines = Vec::new();
     let mut rollers = Vec::new();
-    for (name, phi) in phases(b) {
+    // One phase: its mesh (made if missing or stale), model and contact solves.
+    let run = |name: &str, phi: f64| -> Result<_, ComponentsError> {
         let t0 = std::time::Instant::now();
         let (msh, geo) = mesh_paths(c, b, name).expect("fe checked");
         let m = meshing(b, phi).expect("fe checked");
@@ -183,8 +184,19 @@ pub fn fe_bearing_with(
             path: msh.display().to_string(),
             message: e.to_string(),
         })?;
-        let (pts, info, outline, per_roller) =
-            solve_phase(b, c, &mesh, &sets, search, &what, name)?;
+        let solved = solve_phase(b, c, &mesh, &sets, search, &what, name)?;
+        Ok((msh, mesh.nodes.len(), solved, t0.elapsed().as_secs_f64()))
+    };
+    // The two phases are independent models: solved side by side (the results do not depend
+    // on it), the first phase's error reported first.
+    let [(n0, p0), (n1, p1)] = phases(b);
+    let (r0, r1) = std::thread::scope(|s| {
+        let h = s.spawn(|| run(n1, p1));
+        let r0 = run(n0, p0);
+        (r0, h.join().expect("the second phase's thread panicked"))
+    });
+    for ((name, phi), r) in [(n0, p0), (n1, p1)].into_iter().zip([r0, r1]) {
+        let (msh, mesh_nodes, (pts, info, outline, per_roller), seconds) = r?;
         rollers.push(per_roller);
         let pts: Vec<VecPoint> = pts
             .into_iter()
@@ -200,14 +212,14 @@ pub fn fe_bearing_with(
         infos.push(FeMeshInfo {
             phase: name.to_string(),
             mesh: msh.display().to_string(),
-            nodes: mesh.nodes.len(),
+            nodes: mesh_nodes,
             unknowns: info.0,
             contact_candidates: info.1,
             search_distance_m: search,
             h_contact_over_half_width: fe.h_contact_m / aop,
             active_contacts_operating: info.2,
             active_set_iterations: info.3,
-            seconds: t0.elapsed().as_secs_f64(),
+            seconds,
         });
         outlines.push(outline);
     }

@@ -218,9 +218,12 @@ impl<'a> Condensed<'a> {
             ));
         }
         let mut points = Vec::new();
+        let mut masters = std::collections::HashMap::new();
         for p in pairs {
             points.extend(match formulation {
-                ContactFormulation::NodeToSegment => node_to_segment::pair_points(model, p)?,
+                ContactFormulation::NodeToSegment => {
+                    node_to_segment::pair_points(model, p, &mut masters)?
+                }
                 ContactFormulation::Mortar => mortar::pair_points(model, p)?,
             });
         }

@@ -196,15 +196,23 @@ impl SegmentGrid {
 }
 
 /// The potential contact points of one pair.
+///
+/// `masters`: the segments of the master groups met so far (a bearing's raceway is the master
+/// of every roller), filled on first use.
 pub(super) fn pair_points(
     model: &Model,
     pair: &ContactPair,
+    masters: &mut HashMap<String, Vec<Segment>>,
 ) -> Result<Vec<ContactPoint>, FemError> {
-    let segs = master_segments(model, &pair.master)?;
+    if !masters.contains_key(&pair.master) {
+        let segs = master_segments(model, &pair.master)?;
+        masters.insert(pair.master.clone(), segs);
+    }
+    let segs = &masters[&pair.master];
     let g = model.group(&pair.slave, &[1], "a contact slave surface")?;
     let nodes = model.group_nodes(g)?;
     let w = crate::loads::facet_weights(model, g, &nodes)?;
-    let grid = SegmentGrid::new(model, &segs, pair.search_distance);
+    let grid = SegmentGrid::new(model, segs, pair.search_distance);
     let mut pts = Vec::new();
     for (i, &s) in nodes.iter().enumerate() {
         let p = model.mesh.nodes[s];
