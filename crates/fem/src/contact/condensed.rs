@@ -90,13 +90,19 @@ fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> D
     let blocks: Vec<Vec<f64>> = match factor.simplicial() {
         Some(l) => {
             use rayon::prelude::*;
+            let trees = Trees::new(&l);
             starts
                 .par_iter()
                 .map(|&j0| {
                     let nb = BLOCK.min(nc - j0);
                     let mut x = vec![0.0; n * BLOCK];
-                    load(j0, nb, &mut |q, jj, v| x[q * BLOCK + jj] += v);
-                    solve_interleaved(&l, &mut x);
+                    let mut touched = Vec::new();
+                    load(j0, nb, &mut |q, jj, v| {
+                        x[q * BLOCK + jj] += v;
+                        touched.push(q);
+                    });
+                    let keep = trees.reached(&touched);
+                    solve_interleaved(&l, &mut x, &keep);
                     columns(nb, &|q, jj| x[q * BLOCK + jj])
                 })
                 .collect()
@@ -121,12 +127,64 @@ fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> D
     cm
 }
 
+/// The elimination forest of a simplicial L (parent of column j: the smallest row below the
+/// diagonal in column j), as the root of each column's tree: K's disconnected parts (a
+/// bearing's rings and each roller) are separate trees, and a right-hand side on some of them
+/// leaves x zero on the others.
+struct Trees {
+    /// Position in the ordering of each original unknown.
+    pos: Vec<usize>,
+    /// Root of the tree of each column of L.
+    root: Vec<usize>,
+}
+
+impl Trees {
+    fn new(l: &crate::solver::Simplicial) -> Trees {
+        let n = l.col_ptr.len() - 1;
+        let parent: Vec<Option<usize>> = (0..n)
+            .map(|j| {
+                l.row_idx[l.col_ptr[j] + 1..l.col_ptr[j + 1]]
+                    .iter()
+                    .copied()
+                    .min()
+            })
+            .collect();
+        let mut root: Vec<usize> = (0..n).collect();
+        for j in (0..n).rev() {
+            if let Some(p) = parent[j] {
+                root[j] = root[p];
+            }
+        }
+        let mut pos: Vec<usize> = (0..n).collect();
+        if let Some(fwd) = l.fwd {
+            for (i, &f) in fwd.iter().enumerate() {
+                pos[f] = i;
+            }
+        }
+        Trees { pos, root }
+    }
+
+    /// Which columns of L belong to a tree holding one of the original unknowns `qs`.
+    fn reached(&self, qs: &[usize]) -> Vec<bool> {
+        let mut roots: Vec<usize> = qs.iter().map(|&q| self.root[self.pos[q]]).collect();
+        roots.sort_unstable();
+        roots.dedup();
+        self.root
+            .iter()
+            .map(|r| roots.binary_search(r).is_ok())
+            .collect()
+    }
+}
+
 /// Solves `K x = b` for the [`BLOCK`] right-hand sides interleaved in `x` (x[q · BLOCK + k]:
 /// unknown q of column k) with the simplicial factor `P K Pᵀ = L Lᵀ`, in the operation order
 /// of faer's simplicial solve (per column: x_j ← x_j · (1/L_jj), then x_i ← x_i − L_ij x_j
 /// down column j; backwards x_j ← (x_j − Σ L_ij x_i) · (1/L_jj), the sum from the column's
-/// last entry up), so each column's result is faer's to the last bit.
-fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64]) {
+/// last entry up), so each column's result is faer's to the last bit. Skipped, as they change
+/// nothing but the sign of a zero: the columns of L outside `keep` (trees [`Trees::reached`]
+/// by no right-hand side, where x stays 0) and, going forward, every column j with x_j = 0 in
+/// all the block's right-hand sides (the reach of a few contact rows is a small part of L).
+fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool]) {
     const K: usize = BLOCK;
     let n = l.col_ptr.len() - 1;
     let mut y = vec![0.0; n * K];
@@ -139,6 +197,9 @@ fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64]) {
         None => y.copy_from_slice(x),
     }
     for j in 0..n {
+        if !keep[j] {
+            continue;
+        }
         let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
         let d = l.values[a].recip();
         let mut xj = [0.0; K];
@@ -146,6 +207,9 @@ fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64]) {
             *v = y[j * K + k] * d;
         }
         y[j * K..(j + 1) * K].copy_from_slice(&xj);
+        if xj.iter().all(|v| *v == 0.0) {
+            continue;
+        }
         for p in a + 1..b {
             let (i, lij) = (l.row_idx[p], l.values[p]);
             let yi = &mut y[i * K..(i + 1) * K];
@@ -155,6 +219,9 @@ fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64]) {
         }
     }
     for j in (0..n).rev() {
+        if !keep[j] {
+            continue;
+        }
         let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
         let mut acc = [0.0; K];
         for p in (a + 1..b).rev() {
