@@ -159,6 +159,12 @@ pub(crate) struct Simplicial<'a> {
 }
 
 impl Factor {
+    /// Whether the factor is simplicial (faer's choice for sparse systems such as 2-D ones)
+    /// rather than supernodal.
+    pub fn is_simplicial(&self) -> bool {
+        matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Simplicial(_))
+    }
+
     /// L and P of a simplicial factor (faer's choice for sparse, e.g. 2-D, systems), for a
     /// solver of many right-hand sides of its own (`contact::condensed`); `None` when the
     /// factor is supernodal.

@@ -14,7 +14,7 @@ use crate::solver::Factor;
 use nalgebra::DMatrix;
 
 /// B row of a contact point as (full DOF, coefficient).
-fn b_row(model: &Model, c: &ContactPoint) -> Vec<(usize, f64)> {
+pub(super) fn b_row(model: &Model, c: &ContactPoint) -> Vec<(usize, f64)> {
     c.row
         .iter()
         .flat_map(|&(k, v)| [(model.node_dof(k, 0), v[0]), (model.node_dof(k, 1), v[1])])
@@ -53,7 +53,12 @@ const BLOCK: usize = 16;
 /// are solved interleaved ([`solve_interleaved`]: one pass over L per block and direction,
 /// against one per 4 columns in faer's column-major solve), on the rayon pool; each column's
 /// arithmetic is faer's, so C is the same to the last bit either way.
-fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> DMatrix<f64> {
+pub(super) fn compliance(
+    system: &System,
+    factor: &Factor,
+    rows: &[Vec<(usize, f64)>],
+    how: super::CondensationSolve,
+) -> DMatrix<f64> {
     let nc = rows.len();
     let n = system.n;
     let starts: Vec<usize> = (0..nc).step_by(BLOCK).collect();
@@ -87,10 +92,19 @@ fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> D
         }
         out
     };
-    let blocks: Vec<Vec<f64>> = match factor.simplicial() {
+    let simplicial = match how {
+        super::CondensationSolve::Interleaved => factor.simplicial(),
+        super::CondensationSolve::Faer => None,
+    };
+    let blocks: Vec<Vec<f64>> = match simplicial {
         Some(l) => {
             use rayon::prelude::*;
-            let trees = Trees::new(&l);
+            let mut trees = Trees::new(&l);
+            trees.read_at(
+                rows.iter()
+                    .flatten()
+                    .flat_map(|&(d, _)| system.map.terms(d).iter().map(|&(q, _)| q)),
+            );
             starts
                 .par_iter()
                 .map(|&j0| {
@@ -102,7 +116,8 @@ fn compliance(system: &System, factor: &Factor, rows: &[Vec<(usize, f64)>]) -> D
                         touched.push(q);
                     });
                     let keep = trees.reached(&touched);
-                    solve_interleaved(&l, &mut x, &keep);
+                    let back = trees.reached_needed(&keep);
+                    solve_interleaved(&l, &mut x, &keep, &back);
                     columns(nb, &|q, jj| x[q * BLOCK + jj])
                 })
                 .collect()
@@ -136,6 +151,12 @@ struct Trees {
     pos: Vec<usize>,
     /// Root of the tree of each column of L.
     root: Vec<usize>,
+    /// Parent of each column of L.
+    parent: Vec<Option<usize>>,
+    /// The columns on the path of a read unknown to its root ([`Trees::read_at`]): the
+    /// backward solve gives x there from x there alone (column j's pattern is among j's
+    /// ancestors), so it may skip every other column.
+    needed: Vec<bool>,
 }
 
 impl Trees {
@@ -161,7 +182,24 @@ impl Trees {
                 pos[f] = i;
             }
         }
-        Trees { pos, root }
+        Trees {
+            pos,
+            root,
+            parent,
+            needed: vec![true; n],
+        }
+    }
+
+    /// Only the original unknowns `qs` of the solution will be read.
+    fn read_at(&mut self, qs: impl Iterator<Item = usize>) {
+        self.needed.fill(false);
+        for q in qs {
+            let mut j = Some(self.pos[q]);
+            while let Some(k) = j.filter(|&k| !self.needed[k]) {
+                self.needed[k] = true;
+                j = self.parent[k];
+            }
+        }
     }
 
     /// Which columns of L belong to a tree holding one of the original unknowns `qs`.
@@ -174,6 +212,15 @@ impl Trees {
             .map(|r| roots.binary_search(r).is_ok())
             .collect()
     }
+
+    /// [`Trees::reached`] for the backward solve: those columns that are also needed.
+    fn reached_needed(&self, reached: &[bool]) -> Vec<bool> {
+        reached
+            .iter()
+            .zip(&self.needed)
+            .map(|(a, b)| *a && *b)
+            .collect()
+    }
 }
 
 /// Solves `K x = b` for the [`BLOCK`] right-hand sides interleaved in `x` (x[q · BLOCK + k]:
@@ -184,7 +231,10 @@ impl Trees {
 /// nothing but the sign of a zero: the columns of L outside `keep` (trees [`Trees::reached`]
 /// by no right-hand side, where x stays 0) and, going forward, every column j with x_j = 0 in
 /// all the block's right-hand sides (the reach of a few contact rows is a small part of L).
-fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool]) {
+///
+/// `back`: the columns the backward solve computes (a subset of `keep` closed under the
+/// parent: [`Trees::read_at`]); x is then right only there (and where it is zero).
+fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool], back: &[bool]) {
     const K: usize = BLOCK;
     let n = l.col_ptr.len() - 1;
     let mut y = vec![0.0; n * K];
@@ -219,7 +269,7 @@ fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool]
         }
     }
     for j in (0..n).rev() {
-        if !keep[j] {
+        if !back[j] {
             continue;
         }
         let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
@@ -244,6 +294,36 @@ fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool]
         }
         None => x.copy_from_slice(&y),
     }
+}
+
+/// The candidate contact points of every pair (a 2-D model; at least one point).
+pub(super) fn contact_points(
+    model: &Model,
+    pairs: &[ContactPair],
+    formulation: ContactFormulation,
+) -> Result<Vec<ContactPoint>, FemError> {
+    if model.dim() != 2 {
+        return Err(FemError::Input(
+            "contact: only plane (2-D) analyses are supported".into(),
+        ));
+    }
+    let mut points = Vec::new();
+    let mut masters = std::collections::HashMap::new();
+    for p in pairs {
+        points.extend(match formulation {
+            ContactFormulation::NodeToSegment => {
+                node_to_segment::pair_points(model, p, &mut masters)?
+            }
+            ContactFormulation::Mortar => mortar::pair_points(model, p)?,
+        });
+    }
+    if points.is_empty() {
+        return Err(FemError::Input(format!(
+            "contact: no slave node of {:?} projects on its master within the search distance",
+            pairs.iter().map(|p| &p.slave).collect::<Vec<_>>()
+        )));
+    }
+    Ok(points)
 }
 
 /// The contact problem condensed to the contact DOFs (and the floating bodies' translations).
@@ -279,31 +359,11 @@ impl<'a> Condensed<'a> {
         bodies: &[FloatingBody],
         formulation: ContactFormulation,
     ) -> Result<Condensed<'a>, FemError> {
-        if model.dim() != 2 {
-            return Err(FemError::Input(
-                "contact: only plane (2-D) analyses are supported".into(),
-            ));
-        }
-        let mut points = Vec::new();
-        let mut masters = std::collections::HashMap::new();
-        for p in pairs {
-            points.extend(match formulation {
-                ContactFormulation::NodeToSegment => {
-                    node_to_segment::pair_points(model, p, &mut masters)?
-                }
-                ContactFormulation::Mortar => mortar::pair_points(model, p)?,
-            });
-        }
-        if points.is_empty() {
-            return Err(FemError::Input(format!(
-                "contact: no slave node of {:?} projects on its master within the search distance",
-                pairs.iter().map(|p| &p.slave).collect::<Vec<_>>()
-            )));
-        }
+        let points = contact_points(model, pairs, formulation)?;
         let u0 = crate::solve(system, factor, std::slice::from_ref(case)).remove(0);
         let rows: Vec<Vec<(usize, f64)>> = points.iter().map(|c| b_row(model, c)).collect();
         let nc = points.len();
-        let cm = compliance(system, factor, &rows);
+        let cm = compliance(system, factor, &rows, super::CondensationSolve::Interleaved);
         let cm = (&cm + cm.transpose()) * 0.5;
         let gf: Vec<f64> = points
             .iter()

@@ -166,6 +166,34 @@ pub struct ContactSolution {
     pub translations: Vec<[f64; 2]>,
 }
 
+/// How [`contact_compliance`] solves `K X = Bᵀ`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CondensationSolve {
+    /// Blocks of 16 right-hand sides interleaved, skipping the parts of L they do not reach
+    /// (`condensed.rs`; faer's path for a supernodal factor): what the contact solves use.
+    Interleaved,
+    /// faer's multi-right-hand-side solve of the whole factor (the reference).
+    Faer,
+}
+
+/// The candidate contact points of `pairs` and their compliance `C = B K⁻¹ Bᵀ` (m/N, n_c × n_c,
+/// before symmetrisation: column j from the solve of contact j's row), as the contact solves
+/// condense it. Both [`CondensationSolve`]s perform each column's arithmetic in the same order,
+/// so they agree to the last bit (`tests/contact_condensation.rs`).
+pub fn contact_compliance(
+    model: &Model,
+    system: &System,
+    factor: &Factor,
+    pairs: &[ContactPair],
+    formulation: ContactFormulation,
+    how: CondensationSolve,
+) -> Result<(Vec<ContactPoint>, nalgebra::DMatrix<f64>), FemError> {
+    let points = condensed::contact_points(model, pairs, formulation)?;
+    let rows: Vec<Vec<(usize, f64)>> = points.iter().map(|c| condensed::b_row(model, c)).collect();
+    let cm = condensed::compliance(system, factor, &rows, how);
+    Ok((points, cm))
+}
+
 /// Solves the load case with frictionless contact on `pairs` (see the module doc).
 pub fn solve_contact(
     model: &Model,
