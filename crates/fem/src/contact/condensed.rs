@@ -61,18 +61,18 @@ pub(super) fn compliance(
 ) -> DMatrix<f64> {
     let nc = rows.len();
     let n = system.n;
-    let starts: Vec<usize> = (0..nc).step_by(BLOCK).collect();
-    // The right-hand sides Bᵀ e_j of one block, in the reduced unknowns: rhs(q, jj).
-    let load = |j0: usize, nb: usize, put: &mut dyn FnMut(usize, usize, f64)| {
-        for jj in 0..nb {
-            for &(d, b) in &rows[j0 + jj] {
+    // The right-hand sides Bᵀ e_j of one block (its columns `js`), in the reduced unknowns:
+    // rhs(q, jj).
+    let load = |js: &[usize], put: &mut dyn FnMut(usize, usize, f64)| {
+        for (jj, &j) in js.iter().enumerate() {
+            for &(d, b) in &rows[j] {
                 for &(q, c) in system.map.terms(d) {
                     put(q, jj, c * b);
                 }
             }
         }
     };
-    // Column j0 + jj of C from the block's solution x(q, jj).
+    // Column js[jj] of C from the block's solution x(q, jj).
     let columns = |nb: usize, x: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
         let mut out = vec![0.0; nc * nb];
         for (i, row) in rows.iter().enumerate() {
@@ -96,7 +96,7 @@ pub(super) fn compliance(
         super::CondensationSolve::Interleaved => factor.simplicial(),
         super::CondensationSolve::Faer => None,
     };
-    let blocks: Vec<Vec<f64>> = match simplicial {
+    let (blocks, solved): (Vec<Vec<usize>>, Vec<Vec<f64>>) = match simplicial {
         Some(l) => {
             use rayon::prelude::*;
             let mut trees = Trees::new(&l);
@@ -105,38 +105,65 @@ pub(super) fn compliance(
                     .flatten()
                     .flat_map(|&(d, _)| system.map.terms(d).iter().map(|&(q, _)| q)),
             );
-            starts
+            // Blocks of columns whose largest reached tree is the same (a bearing's contacts
+            // on one raceway): a block then reaches one ring, not two.
+            let key: Vec<usize> = rows
+                .iter()
+                .map(|row| {
+                    let qs: Vec<usize> = row
+                        .iter()
+                        .flat_map(|&(d, _)| system.map.terms(d).iter().map(|&(q, _)| q))
+                        .collect();
+                    trees.largest(&qs)
+                })
+                .collect();
+            let mut order: Vec<usize> = (0..nc).collect();
+            order.sort_by_key(|&j| (key[j], j));
+            let mut blocks: Vec<Vec<usize>> = Vec::new();
+            for &j in &order {
+                match blocks.last_mut() {
+                    Some(b) if b.len() < BLOCK && key[b[0]] == key[j] => b.push(j),
+                    _ => blocks.push(vec![j]),
+                }
+            }
+            let solved = blocks
                 .par_iter()
-                .map(|&j0| {
-                    let nb = BLOCK.min(nc - j0);
+                .map(|js| {
                     let mut x = vec![0.0; n * BLOCK];
                     let mut touched = Vec::new();
-                    load(j0, nb, &mut |q, jj, v| {
+                    load(js, &mut |q, jj, v| {
                         x[q * BLOCK + jj] += v;
                         touched.push(q);
                     });
                     let keep = trees.reached(&touched);
                     let back = trees.reached_needed(&keep);
                     solve_interleaved(&l, &mut x, &keep, &back);
-                    columns(nb, &|q, jj| x[q * BLOCK + jj])
+                    columns(js.len(), &|q, jj| x[q * BLOCK + jj])
                 })
-                .collect()
+                .collect();
+            (blocks, solved)
         }
-        None => starts
-            .iter()
-            .map(|&j0| {
-                let nb = BLOCK.min(nc - j0);
-                let mut x = faer::Mat::<f64>::zeros(n, nb);
-                load(j0, nb, &mut |q, jj, v| x[(q, jj)] += v);
-                factor.solve_in_place(&mut x, crate::parallelism());
-                columns(nb, &|q, jj| x[(q, jj)])
-            })
-            .collect(),
+        None => {
+            let blocks: Vec<Vec<usize>> = (0..nc)
+                .step_by(BLOCK)
+                .map(|j0| (j0..nc.min(j0 + BLOCK)).collect())
+                .collect();
+            let solved = blocks
+                .iter()
+                .map(|js| {
+                    let mut x = faer::Mat::<f64>::zeros(n, js.len());
+                    load(js, &mut |q, jj, v| x[(q, jj)] += v);
+                    factor.solve_in_place(&mut x, crate::parallelism());
+                    columns(js.len(), &|q, jj| x[(q, jj)])
+                })
+                .collect();
+            (blocks, solved)
+        }
     };
     let mut cm = DMatrix::<f64>::zeros(nc, nc);
-    for (&j0, b) in starts.iter().zip(&blocks) {
-        for (jj, col) in b.chunks(nc).enumerate() {
-            cm.column_mut(j0 + jj).copy_from_slice(col);
+    for (js, b) in blocks.iter().zip(&solved) {
+        for (&j, col) in js.iter().zip(b.chunks(nc)) {
+            cm.column_mut(j).copy_from_slice(col);
         }
     }
     cm
@@ -153,6 +180,8 @@ struct Trees {
     root: Vec<usize>,
     /// Parent of each column of L.
     parent: Vec<Option<usize>>,
+    /// Columns in the tree of each root (0 for a non-root).
+    size: Vec<usize>,
     /// The columns on the path of a read unknown to its root ([`Trees::read_at`]): the
     /// backward solve gives x there from x there alone (column j's pattern is among j's
     /// ancestors), so it may skip every other column.
@@ -182,10 +211,15 @@ impl Trees {
                 pos[f] = i;
             }
         }
+        let mut size = vec![0; n];
+        for &r in &root {
+            size[r] += 1;
+        }
         Trees {
             pos,
             root,
             parent,
+            size,
             needed: vec![true; n],
         }
     }
@@ -200,6 +234,15 @@ impl Trees {
                 j = self.parent[k];
             }
         }
+    }
+
+    /// The root of the largest tree (most columns) holding one of the original unknowns `qs`
+    /// (the smallest root among equals; `usize::MAX` for none).
+    fn largest(&self, qs: &[usize]) -> usize {
+        qs.iter()
+            .map(|&q| self.root[self.pos[q]])
+            .max_by_key(|&r| (self.size[r], std::cmp::Reverse(r)))
+            .unwrap_or(usize::MAX)
     }
 
     /// Which columns of L belong to a tree holding one of the original unknowns `qs`.
