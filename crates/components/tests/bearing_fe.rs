@@ -476,7 +476,8 @@ fn check(kind: BearingKind) {
     );
 }
 
-/// NJ 306 ECJ and NJ 308 ECJ on their committed meshes (both phases, 8 loads each; ~20 s).
+/// NJ 306 ECJ and NJ 308 ECJ on their committed meshes (both phases, 12 load sets each; ~15 s
+/// on the shared 2-core machine, ~5 s of CPU for the two FE models).
 #[test]
 fn cylindrical_fe_bearings_against_palmgren_and_iso16281() {
     check(BearingKind::Cylindrical);
@@ -485,7 +486,7 @@ fn cylindrical_fe_bearings_against_palmgren_and_iso16281() {
 /// 33208 and 33210: their meshes are made by gmsh on demand (2.7–3.1 MB per phase, not
 /// committed), so this needs gmsh.
 #[test]
-#[ignore = "needs gmsh (tapered meshes are made on demand, not committed) and ~2 min; cargo test --release -p gearfe-components --test bearing_fe -- --ignored"]
+#[ignore = "needs gmsh (tapered meshes are made on demand, not committed); ~25 s with the meshes made; cargo test --release -p gearfe-components --test bearing_fe -- --ignored"]
 fn tapered_fe_bearings_against_palmgren_and_iso16281() {
     check(BearingKind::Tapered);
 }
