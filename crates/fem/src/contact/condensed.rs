@@ -11,9 +11,10 @@ use crate::error::FemError;
 use crate::loads::LoadCase;
 use crate::model::Model;
 use crate::solver::Factor;
+use nalgebra::DMatrix;
 
 /// B row of a contact point as (full DOF, coefficient).
-fn b_row(model: &Model, c: &ContactPoint) -> Vec<(usize, f64)> {
+pub(super) fn b_row(model: &Model, c: &ContactPoint) -> Vec<(usize, f64)> {
     c.row
         .iter()
         .flat_map(|&(k, v)| [(model.node_dof(k, 0), v[0]), (model.node_dof(k, 1), v[1])])
@@ -41,6 +42,331 @@ fn rigid_coefficient(c: &ContactPoint, ns: &[usize], d: [f64; 2]) -> f64 {
         w -= 1.0;
     }
     w * (c.normal[0] * d[0] + c.normal[1] * d[1])
+}
+
+/// Right-hand sides per block of the interleaved solve of [`compliance`] (a block of n × 16
+/// values, 6.4 MB at 50k unknowns, stays in cache while L streams past it twice).
+const BLOCK: usize = 16;
+
+/// The compliance `C = B K⁻¹ Bᵀ` of the contact rows (not yet symmetrised), by blocks of
+/// right-hand sides (X = K⁻¹ Bᵀ is never stored whole). With a simplicial factor the blocks
+/// are solved interleaved ([`solve_interleaved`]: one pass over L per block and direction,
+/// against one per 4 columns in faer's column-major solve), on the rayon pool; each column's
+/// arithmetic is faer's, so C is the same to the last bit either way.
+pub(super) fn compliance(
+    system: &System,
+    factor: &Factor,
+    rows: &[Vec<(usize, f64)>],
+    how: super::CondensationSolve,
+) -> DMatrix<f64> {
+    let nc = rows.len();
+    let n = system.n;
+    // The right-hand sides Bᵀ e_j of one block (its columns `js`), in the reduced unknowns:
+    // rhs(q, jj).
+    let load = |js: &[usize], put: &mut dyn FnMut(usize, usize, f64)| {
+        for (jj, &j) in js.iter().enumerate() {
+            for &(d, b) in &rows[j] {
+                for &(q, c) in system.map.terms(d) {
+                    put(q, jj, c * b);
+                }
+            }
+        }
+    };
+    // Column js[jj] of C from the block's solution x(q, jj).
+    let columns = |nb: usize, x: &dyn Fn(usize, usize) -> f64| -> Vec<f64> {
+        let mut out = vec![0.0; nc * nb];
+        for (i, row) in rows.iter().enumerate() {
+            for jj in 0..nb {
+                out[jj * nc + i] = row
+                    .iter()
+                    .map(|&(d, b)| {
+                        b * system
+                            .map
+                            .terms(d)
+                            .iter()
+                            .map(|&(q, c)| c * x(q, jj))
+                            .sum::<f64>()
+                    })
+                    .sum();
+            }
+        }
+        out
+    };
+    let simplicial = match how {
+        super::CondensationSolve::Interleaved => factor.simplicial(),
+        super::CondensationSolve::Faer => None,
+    };
+    let (blocks, solved): (Vec<Vec<usize>>, Vec<Vec<f64>>) = match simplicial {
+        Some(l) => {
+            use rayon::prelude::*;
+            let mut trees = Trees::new(&l);
+            trees.read_at(
+                rows.iter()
+                    .flatten()
+                    .flat_map(|&(d, _)| system.map.terms(d).iter().map(|&(q, _)| q)),
+            );
+            // Blocks of columns whose largest reached tree is the same (a bearing's contacts
+            // on one raceway): a block then reaches one ring, not two.
+            let key: Vec<usize> = rows
+                .iter()
+                .map(|row| {
+                    let qs: Vec<usize> = row
+                        .iter()
+                        .flat_map(|&(d, _)| system.map.terms(d).iter().map(|&(q, _)| q))
+                        .collect();
+                    trees.largest(&qs)
+                })
+                .collect();
+            let mut order: Vec<usize> = (0..nc).collect();
+            order.sort_by_key(|&j| (key[j], j));
+            let mut blocks: Vec<Vec<usize>> = Vec::new();
+            for &j in &order {
+                match blocks.last_mut() {
+                    Some(b) if b.len() < BLOCK && key[b[0]] == key[j] => b.push(j),
+                    _ => blocks.push(vec![j]),
+                }
+            }
+            let solved = blocks
+                .par_iter()
+                .map(|js| {
+                    let mut x = vec![0.0; n * BLOCK];
+                    let mut touched = Vec::new();
+                    load(js, &mut |q, jj, v| {
+                        x[q * BLOCK + jj] += v;
+                        touched.push(q);
+                    });
+                    let keep = trees.reached(&touched);
+                    let back = trees.reached_needed(&keep);
+                    solve_interleaved(&l, &mut x, &keep, &back);
+                    columns(js.len(), &|q, jj| x[q * BLOCK + jj])
+                })
+                .collect();
+            (blocks, solved)
+        }
+        None => {
+            let blocks: Vec<Vec<usize>> = (0..nc)
+                .step_by(BLOCK)
+                .map(|j0| (j0..nc.min(j0 + BLOCK)).collect())
+                .collect();
+            let solved = blocks
+                .iter()
+                .map(|js| {
+                    let mut x = faer::Mat::<f64>::zeros(n, js.len());
+                    load(js, &mut |q, jj, v| x[(q, jj)] += v);
+                    factor.solve_in_place(&mut x, crate::parallelism());
+                    columns(js.len(), &|q, jj| x[(q, jj)])
+                })
+                .collect();
+            (blocks, solved)
+        }
+    };
+    let mut cm = DMatrix::<f64>::zeros(nc, nc);
+    for (js, b) in blocks.iter().zip(&solved) {
+        for (&j, col) in js.iter().zip(b.chunks(nc)) {
+            cm.column_mut(j).copy_from_slice(col);
+        }
+    }
+    cm
+}
+
+/// The elimination forest of a simplicial L (parent of column j: the smallest row below the
+/// diagonal in column j), as the root of each column's tree: K's disconnected parts (a
+/// bearing's rings and each roller) are separate trees, and a right-hand side on some of them
+/// leaves x zero on the others.
+struct Trees {
+    /// Position in the ordering of each original unknown.
+    pos: Vec<usize>,
+    /// Root of the tree of each column of L.
+    root: Vec<usize>,
+    /// Parent of each column of L.
+    parent: Vec<Option<usize>>,
+    /// Columns in the tree of each root (0 for a non-root).
+    size: Vec<usize>,
+    /// The columns on the path of a read unknown to its root ([`Trees::read_at`]): the
+    /// backward solve gives x there from x there alone (column j's pattern is among j's
+    /// ancestors), so it may skip every other column.
+    needed: Vec<bool>,
+}
+
+impl Trees {
+    fn new(l: &crate::solver::Simplicial) -> Trees {
+        let n = l.col_ptr.len() - 1;
+        let parent: Vec<Option<usize>> = (0..n)
+            .map(|j| {
+                l.row_idx[l.col_ptr[j] + 1..l.col_ptr[j + 1]]
+                    .iter()
+                    .copied()
+                    .min()
+            })
+            .collect();
+        let mut root: Vec<usize> = (0..n).collect();
+        for j in (0..n).rev() {
+            if let Some(p) = parent[j] {
+                root[j] = root[p];
+            }
+        }
+        let mut pos: Vec<usize> = (0..n).collect();
+        if let Some(fwd) = l.fwd {
+            for (i, &f) in fwd.iter().enumerate() {
+                pos[f] = i;
+            }
+        }
+        let mut size = vec![0; n];
+        for &r in &root {
+            size[r] += 1;
+        }
+        Trees {
+            pos,
+            root,
+            parent,
+            size,
+            needed: vec![true; n],
+        }
+    }
+
+    /// Only the original unknowns `qs` of the solution will be read.
+    fn read_at(&mut self, qs: impl Iterator<Item = usize>) {
+        self.needed.fill(false);
+        for q in qs {
+            let mut j = Some(self.pos[q]);
+            while let Some(k) = j.filter(|&k| !self.needed[k]) {
+                self.needed[k] = true;
+                j = self.parent[k];
+            }
+        }
+    }
+
+    /// The root of the largest tree (most columns) holding one of the original unknowns `qs`
+    /// (the smallest root among equals; `usize::MAX` for none).
+    fn largest(&self, qs: &[usize]) -> usize {
+        qs.iter()
+            .map(|&q| self.root[self.pos[q]])
+            .max_by_key(|&r| (self.size[r], std::cmp::Reverse(r)))
+            .unwrap_or(usize::MAX)
+    }
+
+    /// Which columns of L belong to a tree holding one of the original unknowns `qs`.
+    fn reached(&self, qs: &[usize]) -> Vec<bool> {
+        let mut roots: Vec<usize> = qs.iter().map(|&q| self.root[self.pos[q]]).collect();
+        roots.sort_unstable();
+        roots.dedup();
+        self.root
+            .iter()
+            .map(|r| roots.binary_search(r).is_ok())
+            .collect()
+    }
+
+    /// [`Trees::reached`] for the backward solve: those columns that are also needed.
+    fn reached_needed(&self, reached: &[bool]) -> Vec<bool> {
+        reached
+            .iter()
+            .zip(&self.needed)
+            .map(|(a, b)| *a && *b)
+            .collect()
+    }
+}
+
+/// Solves `K x = b` for the [`BLOCK`] right-hand sides interleaved in `x` (x[q · BLOCK + k]:
+/// unknown q of column k) with the simplicial factor `P K Pᵀ = L Lᵀ`, in the operation order
+/// of faer's simplicial solve (per column: x_j ← x_j · (1/L_jj), then x_i ← x_i − L_ij x_j
+/// down column j; backwards x_j ← (x_j − Σ L_ij x_i) · (1/L_jj), the sum from the column's
+/// last entry up), so each column's result is faer's to the last bit. Skipped, as they change
+/// nothing but the sign of a zero: the columns of L outside `keep` (trees [`Trees::reached`]
+/// by no right-hand side, where x stays 0) and, going forward, every column j with x_j = 0 in
+/// all the block's right-hand sides (the reach of a few contact rows is a small part of L).
+///
+/// `back`: the columns the backward solve computes (a subset of `keep` closed under the
+/// parent: [`Trees::read_at`]); x is then right only there (and where it is zero).
+fn solve_interleaved(l: &crate::solver::Simplicial, x: &mut [f64], keep: &[bool], back: &[bool]) {
+    const K: usize = BLOCK;
+    let n = l.col_ptr.len() - 1;
+    let mut y = vec![0.0; n * K];
+    match l.fwd {
+        Some(fwd) => {
+            for (i, &f) in fwd.iter().enumerate() {
+                y[i * K..(i + 1) * K].copy_from_slice(&x[f * K..(f + 1) * K]);
+            }
+        }
+        None => y.copy_from_slice(x),
+    }
+    for j in 0..n {
+        if !keep[j] {
+            continue;
+        }
+        let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
+        let d = l.values[a].recip();
+        let mut xj = [0.0; K];
+        for (k, v) in xj.iter_mut().enumerate() {
+            *v = y[j * K + k] * d;
+        }
+        y[j * K..(j + 1) * K].copy_from_slice(&xj);
+        if xj.iter().all(|v| *v == 0.0) {
+            continue;
+        }
+        for p in a + 1..b {
+            let (i, lij) = (l.row_idx[p], l.values[p]);
+            let yi = &mut y[i * K..(i + 1) * K];
+            for k in 0..K {
+                yi[k] -= lij * xj[k];
+            }
+        }
+    }
+    for j in (0..n).rev() {
+        if !back[j] {
+            continue;
+        }
+        let (a, b) = (l.col_ptr[j], l.col_ptr[j + 1]);
+        let mut acc = [0.0; K];
+        for p in (a + 1..b).rev() {
+            let (i, lij) = (l.row_idx[p], l.values[p]);
+            let yi = &y[i * K..(i + 1) * K];
+            for k in 0..K {
+                acc[k] += lij * yi[k];
+            }
+        }
+        let d = l.values[a].recip();
+        for k in 0..K {
+            y[j * K + k] = (y[j * K + k] - acc[k]) * d;
+        }
+    }
+    match l.fwd {
+        Some(fwd) => {
+            for (i, &f) in fwd.iter().enumerate() {
+                x[f * K..(f + 1) * K].copy_from_slice(&y[i * K..(i + 1) * K]);
+            }
+        }
+        None => x.copy_from_slice(&y),
+    }
+}
+
+/// The candidate contact points of every pair (a 2-D model; at least one point).
+pub(super) fn contact_points(
+    model: &Model,
+    pairs: &[ContactPair],
+    formulation: ContactFormulation,
+) -> Result<Vec<ContactPoint>, FemError> {
+    if model.dim() != 2 {
+        return Err(FemError::Input(
+            "contact: only plane (2-D) analyses are supported".into(),
+        ));
+    }
+    let mut points = Vec::new();
+    let mut masters = std::collections::HashMap::new();
+    for p in pairs {
+        points.extend(match formulation {
+            ContactFormulation::NodeToSegment => {
+                node_to_segment::pair_points(model, p, &mut masters)?
+            }
+            ContactFormulation::Mortar => mortar::pair_points(model, p)?,
+        });
+    }
+    if points.is_empty() {
+        return Err(FemError::Input(format!(
+            "contact: no slave node of {:?} projects on its master within the search distance",
+            pairs.iter().map(|p| &p.slave).collect::<Vec<_>>()
+        )));
+    }
+    Ok(points)
 }
 
 /// The contact problem condensed to the contact DOFs (and the floating bodies' translations).
@@ -76,58 +402,11 @@ impl<'a> Condensed<'a> {
         bodies: &[FloatingBody],
         formulation: ContactFormulation,
     ) -> Result<Condensed<'a>, FemError> {
-        if model.dim() != 2 {
-            return Err(FemError::Input(
-                "contact: only plane (2-D) analyses are supported".into(),
-            ));
-        }
-        let mut points = Vec::new();
-        for p in pairs {
-            points.extend(match formulation {
-                ContactFormulation::NodeToSegment => node_to_segment::pair_points(model, p)?,
-                ContactFormulation::Mortar => mortar::pair_points(model, p)?,
-            });
-        }
-        if points.is_empty() {
-            return Err(FemError::Input(format!(
-                "contact: no slave node of {:?} projects on its master within the search distance",
-                pairs.iter().map(|p| &p.slave).collect::<Vec<_>>()
-            )));
-        }
-        let par = crate::parallelism();
+        let points = contact_points(model, pairs, formulation)?;
         let u0 = crate::solve(system, factor, std::slice::from_ref(case)).remove(0);
         let rows: Vec<Vec<(usize, f64)>> = points.iter().map(|c| b_row(model, c)).collect();
         let nc = points.len();
-        // C = B K⁻¹ Bᵀ, by blocks of right-hand sides (X = K⁻¹ Bᵀ is never stored whole).
-        let mut cm = nalgebra::DMatrix::<f64>::zeros(nc, nc);
-        const BLOCK: usize = 64;
-        for j0 in (0..nc).step_by(BLOCK) {
-            let nb = BLOCK.min(nc - j0);
-            let mut x = faer::Mat::<f64>::zeros(system.n, nb);
-            for jj in 0..nb {
-                for &(d, b) in &rows[j0 + jj] {
-                    for &(q, c) in system.map.terms(d) {
-                        x[(q, jj)] += c * b;
-                    }
-                }
-            }
-            factor.solve_in_place(&mut x, par);
-            for (i, row) in rows.iter().enumerate() {
-                for jj in 0..nb {
-                    cm[(i, j0 + jj)] = row
-                        .iter()
-                        .map(|&(d, b)| {
-                            b * system
-                                .map
-                                .terms(d)
-                                .iter()
-                                .map(|&(q, c)| c * x[(q, jj)])
-                                .sum::<f64>()
-                        })
-                        .sum();
-                }
-            }
-        }
+        let cm = compliance(system, factor, &rows, super::CondensationSolve::Interleaved);
         let cm = (&cm + cm.transpose()) * 0.5;
         let gf: Vec<f64> = points
             .iter()
