@@ -25,6 +25,7 @@ pub mod coupling;
 pub mod element;
 pub mod error;
 pub mod geometry;
+pub mod harmonic;
 pub mod loads;
 pub mod material;
 pub mod model;
