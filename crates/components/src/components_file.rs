@@ -74,16 +74,53 @@ pub struct Segment {
     pub role: SegmentRole,
 }
 
+/// Which FE model of a shaft `gearfe run` uses.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ShaftModel {
+    /// Fourier-harmonic axisymmetric elements on a structured half-section made in memory from
+    /// the segments ([`crate::shaft::axisym`]): for bodies of revolution.
+    #[default]
+    Axisymmetric,
+    /// The 3-D tet10 model of the gmsh mesh `mesh` ([`crate::shaft::fe`]): for shafts with
+    /// features that are not bodies of revolution (declared in `non_axisymmetric`).
+    Solid3d,
+}
+
+/// Mesh density of the axisymmetric model.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisymSpec {
+    /// Target quad8 edge length (m): every segment's length and every radial band between two
+    /// segment radii is split into ceil(extent / size) equal elements.
+    pub element_size_m: f64,
+}
+
+/// More quad8 elements than this in one half-section is refused as a refinement setting
+/// mistake (an hour of factoring, gigabytes of memory), not run.
+pub const AXISYM_MAX_ELEMENTS: usize = 2_000_000;
+
 /// A stepped shaft and how it is loaded.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShaftSpec {
     /// The name of the shaft in the LPM file (`shafts[].name`).
     pub name: String,
-    /// The `.msh` file (relative to the components file), generated from
+    /// The model `gearfe run` uses (default `"axisymmetric"`).
+    #[serde(default)]
+    pub model: ShaftModel,
+    /// Features that make the shaft not a body of revolution (free text, e.g. "keyway in
+    /// gear3_seat"): the segments cannot describe them, and an axisymmetric model refuses a
+    /// shaft that declares any.
+    #[serde(default)]
+    pub non_axisymmetric: Vec<String>,
+    /// Mesh density of the axisymmetric model (required when `model = "axisymmetric"`).
+    #[serde(default)]
+    pub axisymmetric: Option<AxisymSpec>,
+    /// The `.msh` file of the 3-D model (relative to the components file), generated from
     /// [`crate::shaft::geo::shaft_geo`].
     pub mesh: String,
-    /// Target element size of the mesh (m).
+    /// Target element size of the 3-D mesh (m).
     pub mesh_size_m: f64,
     /// Torque of the torsion case (N·m).
     pub torque_n_m: f64,
@@ -332,6 +369,35 @@ impl ShaftSpec {
                 return Err(ComponentsError::input(w, "duplicate segment name"));
             }
         }
+        if let Some(a) = &self.axisymmetric {
+            let h = a.element_size_m;
+            positive(&format!("{what}.axisymmetric.element_size_m"), h)?;
+            let n = self.axisym_elements(h);
+            if n > AXISYM_MAX_ELEMENTS {
+                return Err(ComponentsError::input(
+                    format!("{what}.axisymmetric.element_size_m"),
+                    format!(
+                        "{h} m gives {n} quad8 elements in the half-section, above the {AXISYM_MAX_ELEMENTS} accepted: expected a size of the order of a tenth of the smallest radius or a millimetre"
+                    ),
+                ));
+            }
+        }
+        if self.model == ShaftModel::Axisymmetric {
+            if let Some(f) = self.non_axisymmetric.first() {
+                return Err(ComponentsError::input(
+                    format!("{what}.model"),
+                    format!(
+                        "\"axisymmetric\" for a shaft that declares a non-axisymmetric feature (non_axisymmetric: '{f}'): expected model = \"solid3d\""
+                    ),
+                ));
+            }
+            if self.axisymmetric.is_none() {
+                return Err(ComponentsError::input(
+                    format!("{what}.axisymmetric"),
+                    "missing: model = \"axisymmetric\" needs `axisymmetric = { element_size_m = ... }`",
+                ));
+            }
+        }
         for (field, seat) in [
             ("load_seat", &self.load_seat),
             ("react_seat", &self.react_seat),
@@ -371,6 +437,34 @@ impl ShaftSpec {
             z += g.length_m;
         }
         None
+    }
+
+    /// Quad8 elements of the axisymmetric half-section of element size `h` (m)
+    /// ([`crate::shaft::axisym`]).
+    pub fn axisym_elements(&self, h: f64) -> usize {
+        let radii = self.radii();
+        let mut lines = vec![0usize];
+        for w in radii.windows(2) {
+            lines.push(lines[lines.len() - 1] + ((w[1] - w[0]) / h).ceil().max(1.0) as usize);
+        }
+        self.segments
+            .iter()
+            .map(|g| {
+                let k = radii.partition_point(|&r| r < 0.5 * g.diameter_m);
+                let nz = (g.length_m / h).ceil().clamp(1.0, 1e12) as usize;
+                nz.saturating_mul(lines[k.min(lines.len() - 1)])
+            })
+            .fold(0usize, usize::saturating_add)
+    }
+
+    /// 0 and every segment radius, ascending, each once (m).
+    pub fn radii(&self) -> Vec<f64> {
+        let mut r: Vec<f64> = std::iter::once(0.0)
+            .chain(self.segments.iter().map(|g| 0.5 * g.diameter_m))
+            .collect();
+        r.sort_by(f64::total_cmp);
+        r.dedup();
+        r
     }
 
     /// Total length (m).

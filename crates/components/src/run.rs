@@ -1,4 +1,5 @@
-//! One call for the CLI: every shaft by FE (torsion and bending on one factorization), every
+//! One call for the CLI: every shaft by FE (the model its `model` chooses: axisymmetric
+//! harmonic or 3-D; torsion and bending on one factorization per system), every
 //! bearing by the FE model with contact and the two analytical models (Palmgren / Harris,
 //! ISO/TS 16281), each bearing's LPM support spring (the FE bearing's tangent at the operating
 //! reaction in series with the shaft's bending and the housing), as `stiffness.json` entries
@@ -8,12 +9,14 @@ use crate::bearing::fe::{fe_bearing_with, mesh_paths, meshing as fe_meshing, FeB
 use crate::bearing::geo::bearing_geo;
 use crate::bearing::phases;
 use crate::bearing::{analytical_models, ModelCurves};
+use crate::components_file::ShaftModel;
 use crate::components_file::{BearingSpec, ComponentsFile};
 use crate::error::ComponentsError;
 use crate::meshes::{ensure_mesh, geo_of, Meshing};
 use crate::output::{shaft_entry, Entries};
+use crate::shaft::axisym::SeatAxialTilt;
 use crate::shaft::bending::ShaftBending;
-use crate::shaft::fe::{shaft_fe, shaft_mesh};
+use crate::shaft::fe::shaft_run;
 use crate::shaft::geo::shaft_geo;
 use crate::shaft::torsion::ShaftTorsion;
 use crate::support::{support, Support};
@@ -66,9 +69,18 @@ impl BearingRun {
 pub struct ComponentsRun {
     pub shafts: Vec<ShaftTorsion>,
     pub bending: Vec<ShaftBending>,
+    /// Per shaft: its model and the axial and tilt stiffness at its gear seats (empty for 3-D).
+    pub shaft_models: Vec<(ShaftModel, Vec<SeatAxialTilt>)>,
     pub bearings: Vec<BearingRun>,
     /// Wall-clock time of each part (s).
     pub timings_s: Vec<(String, f64)>,
+}
+
+fn model_name(m: ShaftModel) -> &'static str {
+    match m {
+        ShaftModel::Axisymmetric => "axisymmetric: Fourier-harmonic quad8 on the (r, z) half-section (harmonic 0 torsion and axial, harmonic 1 bending and tilt)",
+        ShaftModel::Solid3d => "solid3d: tet10 on the gmsh mesh",
+    }
 }
 
 fn model_text(m: &str) -> &'static str {
@@ -82,10 +94,18 @@ impl ComponentsRun {
     /// The `stiffness.json` entries (with their informational `fe` objects).
     pub fn entries(&self) -> Entries {
         let mut e = Entries::default();
-        for (s, b) in self.shafts.iter().zip(&self.bending) {
+        for ((s, b), (model, at)) in self
+            .shafts
+            .iter()
+            .zip(&self.bending)
+            .zip(&self.shaft_models)
+        {
             e.shafts.insert(
                 s.name.clone(),
-                shaft_entry(s, serde_json::json!({ "bending": b })),
+                shaft_entry(
+                    s,
+                    serde_json::json!({ "bending": b, "model": model_name(*model), "axial_tilt": at }),
+                ),
             );
         }
         for b in &self.bearings {
@@ -137,6 +157,11 @@ impl ComponentsRun {
         serde_json::json!({
             "shafts": self.shafts,
             "shaft_bending": self.bending,
+            "shaft_models": self.shafts.iter().zip(&self.shaft_models).map(|(s, (m, at))| serde_json::json!({
+                "name": s.name,
+                "model": model_name(*m),
+                "axial_tilt": at,
+            })).collect::<Vec<_>>(),
             "bearings": self.bearings.iter().map(|b| serde_json::json!({
                 "name": b.spec.name,
                 "operating_force_n": b.spec.operating_force_n,
@@ -164,7 +189,7 @@ pub fn ensure_meshes(
             made.push((msh, state));
         }
     };
-    for s in &c.shafts {
+    for s in c.shafts.iter().filter(|s| s.model == ShaftModel::Solid3d) {
         let msh = c.path(&s.mesh);
         let e = ensure_mesh(meshing, &msh, &geo_of(&msh), &shaft_geo(s), 3)?;
         note(msh, e);
@@ -192,13 +217,14 @@ pub fn run(c: &ComponentsFile) -> Result<ComponentsRun, ComponentsError> {
 pub fn run_with(c: &ComponentsFile, meshing: &Meshing) -> Result<ComponentsRun, ComponentsError> {
     let mut shafts = Vec::new();
     let mut bending = Vec::new();
+    let mut shaft_models = Vec::new();
     let mut timings_s = Vec::new();
     for s in &c.shafts {
         let t0 = Instant::now();
-        let mesh = shaft_mesh(c, s, meshing)?;
-        let r = shaft_fe(s, &mesh, &c.material)?;
-        shafts.push(r.torsion);
-        bending.push(r.bending);
+        let r = shaft_run(c, s, meshing)?;
+        shafts.push(r.fe.torsion);
+        bending.push(r.fe.bending);
+        shaft_models.push((r.model, r.axial_tilt));
         timings_s.push((format!("shaft {}", s.name), t0.elapsed().as_secs_f64()));
     }
     let mut bearings = Vec::new();
@@ -242,6 +268,7 @@ pub fn run_with(c: &ComponentsFile, meshing: &Meshing) -> Result<ComponentsRun, 
     Ok(ComponentsRun {
         shafts,
         bending,
+        shaft_models,
         bearings,
         timings_s,
     })

@@ -14,7 +14,8 @@
 //!    tet10, h = 6 mm): d 30 mm, 2 × 150 mm spans (span/d = 5), 2 mm wide seats. The FE is
 //!    softer than the pinned Timoshenko beam (the load enters the 20 mm seat as a traction, and
 //!    the steps at the seat add local flexibility a beam does not have). Goal 6 %, FE ≥ beam.
-//! 2. The rig shafts, at both gear seats (one factorization with the torsion cases): the gear
+//! 2. The rig shafts, by the model `pipelines/components.toml` chooses (axisymmetric), at both
+//!    gear seats (one factorization per harmonic with the torsion cases): the gear
 //!    seat (20 mm) sits directly between two bearing seats, spans of about one diameter. Shear
 //!    dominates there — the Euler–Bernoulli deflection is a third of the Timoshenko one — and
 //!    the pinned Timoshenko beam matches the FE within a few %. Bound 8 %. (With every seat node
@@ -24,8 +25,10 @@
 //! Measured: `docs/results/shaft_torsion.md` (bending at the gear seats).
 
 mod common;
+use gearfe_components::meshes::Meshing;
 use gearfe_components::shaft::beam::{stepped_beam_bending, stepped_beam_bending_at, SeatSupport};
 use gearfe_components::shaft::bending::shaft_bending;
+use gearfe_components::shaft::fe::shaft_run;
 use gearfe_components::shaft::torsion::read_mesh;
 
 #[test]
@@ -63,8 +66,10 @@ fn slender_shaft_deflection_matches_stepped_timoshenko_beam() {
 fn rig_shafts_gear_seat_bending_stiffness() {
     let c = common::pipeline();
     for s in &c.shafts {
-        let mesh = read_mesh(&c.path(&s.mesh)).unwrap();
-        let all = shaft_bending(s, &mesh, &c.material).unwrap();
+        let all = shaft_run(&c, s, &Meshing::in_dir(&c.dir))
+            .unwrap()
+            .fe
+            .bending;
         assert_eq!(all.seats.len(), 2, "both gear seats");
         for fe in &all.seats {
             let beam =

@@ -18,8 +18,10 @@
 //! k_t for a stepped shaft, never an under-estimate. The measured excess and effective length
 //! are quoted in `docs/results/shaft_torsion.md`.
 mod common;
+use gearfe_components::meshes::Meshing;
 use gearfe_components::shaft::beam::{end_to_end_torsion_compliance, polar_moment};
-use gearfe_components::shaft::torsion::{read_mesh, shaft_torsion};
+use gearfe_components::shaft::fe::shaft_run;
+use gearfe_components::shaft::torsion::read_mesh;
 use gearfe_fem::{assemble, factorize, solve, Analysis, CouplingKind, LoadCase, LoadKind, Model};
 
 #[test]
@@ -81,17 +83,20 @@ fn stepped_shaft_twist_matches_sum_of_tl_over_gj() {
     gearfe_quoted::number("shaft_torsion", "stepped_dl_per_d", dl / 0.03);
 }
 
-/// The rig's shafts: k_t between the gear seats at 17 load positions. The shafts are bodies of
-/// revolution, so the rotating mesh force cannot change the twist: the spread is the mesh's
-/// deviation from axisymmetry only (tested < 1e-3). k_t against the
+/// The rig's shafts, by the model `pipelines/components.toml` chooses (axisymmetric): k_t
+/// between the gear seats at 17 load positions. The shafts are bodies of revolution, so the
+/// rotating mesh force cannot change the twist: the spread is the mesh's deviation from
+/// axisymmetry only (tested < 1e-3; 0 for the harmonic model). k_t against the
 /// seat-to-seat beam reference within 5 %: the steps (seat shoulders, 30→35→30→40 mm) add
 /// effective length (more flexible), the seats' own third-lengths are in the reference.
 #[test]
 fn rig_shafts_torsional_stiffness_at_17_positions() {
     let c = common::pipeline();
     for s in &c.shafts {
-        let mesh = read_mesh(&c.path(&s.mesh)).unwrap();
-        let r = shaft_torsion(s, &mesh, &c.material).unwrap();
+        let r = shaft_run(&c, s, &Meshing::in_dir(&c.dir))
+            .unwrap()
+            .fe
+            .torsion;
         eprintln!(
             "{}: k_t mean {:.6e} N·m/rad (pure torque {:.6e}), spread {:.2e}, beam {:.6e} ({:+.2} %), {} unknowns",
             s.name,

@@ -5,7 +5,7 @@
 
 use super::bending::{SeatBending, ShaftBending};
 use super::torsion::{supported_model, ShaftTorsion};
-use crate::components_file::{ComponentsFile, MaterialSpec, SegmentRole, ShaftSpec};
+use crate::components_file::{ComponentsFile, MaterialSpec, SegmentRole, ShaftModel, ShaftSpec};
 use crate::error::ComponentsError;
 use crate::meshes::{ensure_mesh, geo_of, Meshing};
 use gearfe_fem::{assemble, factorize, solve, CouplingKind, LoadCase, LoadKind};
@@ -16,6 +16,52 @@ use gearfe_msh::Mesh;
 pub struct ShaftFe {
     pub torsion: ShaftTorsion,
     pub bending: ShaftBending,
+}
+
+/// One shaft by the model its components file chooses (`model`).
+#[derive(Clone, Debug)]
+pub struct ShaftRun {
+    pub fe: ShaftFe,
+    pub model: ShaftModel,
+    /// Axial and tilt stiffness at the gear seats (the axisymmetric model only; empty for 3-D).
+    pub axial_tilt: Vec<super::axisym::SeatAxialTilt>,
+}
+
+/// Runs `shaft` of components file `c` with its `model`: the axisymmetric harmonic model
+/// ([`super::axisym`], no mesh file), or the 3-D model on its mesh made fresh by `meshing`.
+pub fn shaft_run(
+    c: &ComponentsFile,
+    shaft: &ShaftSpec,
+    meshing: &Meshing,
+) -> Result<ShaftRun, ComponentsError> {
+    match shaft.model {
+        ShaftModel::Axisymmetric => {
+            let h = shaft
+                .axisymmetric
+                .as_ref()
+                .ok_or_else(|| {
+                    ComponentsError::input(
+                        format!("shaft '{}': axisymmetric", shaft.name),
+                        "missing: model = \"axisymmetric\" needs `axisymmetric = { element_size_m = ... }`",
+                    )
+                })?
+                .element_size_m;
+            let r = super::axisym::shaft_axisym(shaft, &c.material, h)?;
+            Ok(ShaftRun {
+                fe: r.fe,
+                model: shaft.model,
+                axial_tilt: r.axial_tilt,
+            })
+        }
+        ShaftModel::Solid3d => {
+            let mesh = shaft_mesh(c, shaft, meshing)?;
+            Ok(ShaftRun {
+                fe: shaft_fe(shaft, &mesh, &c.material)?,
+                model: shaft.model,
+                axial_tilt: Vec::new(),
+            })
+        }
+    }
 }
 
 /// The mesh of `shaft` (`mesh` of the components file `c`), made fresh first: the `.geo` beside
@@ -115,22 +161,7 @@ pub fn shaft_fe(
             us[n + 1 + 2 * i][m.ref_dof(*k, 0)],
             us[n + 2 + 2 * i][m.ref_dof(*k, 1)],
         ];
-        if d.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-            return Err(ComponentsError::input(
-                format!("{what} bending at '{name}'"),
-                format!("non-positive deflection {d:?} m"),
-            ));
-        }
-        let beam = super::beam::stepped_beam_bending_at(shaft, material, 16, name, &|_| {
-            super::beam::SeatSupport::Centre
-        })?;
-        out.push(SeatBending {
-            seat: name.clone(),
-            force_n: fb,
-            deflection_m: d,
-            k_n_per_m: [fb / d[0], fb / d[1]],
-            beam_timoshenko_n_per_m: fb / beam.timoshenko_m,
-        });
+        out.push(seat_bending(shaft, material, name, fb, d)?);
     }
     Ok(ShaftFe {
         torsion,
@@ -138,5 +169,32 @@ pub fn shaft_fe(
             name: shaft.name.clone(),
             seats: out,
         },
+    })
+}
+
+/// The bending result at gear seat `seat` from its deflections `d` (m, along x and y) under the
+/// force `fb` (N), with the pinned stepped Timoshenko beam's reference.
+pub(crate) fn seat_bending(
+    shaft: &ShaftSpec,
+    material: &MaterialSpec,
+    seat: &str,
+    fb: f64,
+    d: [f64; 2],
+) -> Result<SeatBending, ComponentsError> {
+    if d.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
+        return Err(ComponentsError::input(
+            format!("shaft '{}' bending at '{seat}'", shaft.name),
+            format!("non-positive deflection {d:?} m"),
+        ));
+    }
+    let beam = super::beam::stepped_beam_bending_at(shaft, material, 16, seat, &|_| {
+        super::beam::SeatSupport::Centre
+    })?;
+    Ok(SeatBending {
+        seat: seat.to_string(),
+        force_n: fb,
+        deflection_m: d,
+        k_n_per_m: [fb / d[0], fb / d[1]],
+        beam_timoshenko_n_per_m: fb / beam.timoshenko_m,
     })
 }

@@ -1,5 +1,6 @@
-//! Stepped shafts: gmsh source, FE torsion and bending, and the beam-theory references.
+//! Stepped shafts: the axisymmetric harmonic model, gmsh source, 3-D FE torsion and bending, and the beam-theory references.
 
+pub mod axisym;
 pub mod beam;
 pub mod bending;
 pub mod fe;

@@ -68,7 +68,8 @@ pub fn rule(re: &RefElement) -> crate::quadrature::Rule {
     }
 }
 
-/// Stiffness of element `x` (nodes (r, z), in `re`'s order) for harmonic `n`, Lamé constants
+/// Stiffness of element `x` (nodes (r, z), in `re`'s order) for harmonic `n`
+/// (Zienkiewicz, Taylor & Zhu §9.3; strains and axis conditions in [`super`]), Lamé constants
 /// `lambda`, `mu`: a row-major `3 nn × 3 nn` matrix in node-major DOFs (U, V, W). `tag` names
 /// the element in the error for a non-positive Jacobian or a quadrature point at r ≤ 0.
 pub fn stiffness(

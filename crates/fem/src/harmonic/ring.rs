@@ -52,7 +52,8 @@ fn edge_shape(k: usize, t: f64) -> Option<(Vec<f64>, Vec<f64>)> {
 }
 
 impl Ring {
-    /// The surface revolved from `edges` (each `[end, end, middle]` for line3, or `[a, b]`),
+    /// The surface revolved from `edges` (Distributing coupling, ring form: the module doc's
+    /// integrals) (each `[end, end, middle]` for line3, or `[a, b]`),
     /// `what` naming it in errors.
     pub fn new(section: &Section, edges: &[Vec<usize>], what: &str) -> Result<Ring, FemError> {
         // Gauss points: (edge nodes, shape values, r, z, weight·ds).

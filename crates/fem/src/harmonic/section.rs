@@ -11,6 +11,8 @@ pub struct Section {
     pub nodes: Vec<[f64; 2]>,
     /// Elements: their type and nodes.
     pub elements: Vec<(ElementType, Vec<usize>)>,
+    /// Whether each node lies on the axis (r ≤ 1e-12 r_max).
+    axis: Vec<bool>,
 }
 
 impl Section {
@@ -57,7 +59,12 @@ impl Section {
                 )));
             }
         }
-        Ok(Section { nodes, elements })
+        let axis = nodes.iter().map(|x| x[0] <= 1e-12 * rmax).collect();
+        Ok(Section {
+            nodes,
+            elements,
+            axis,
+        })
     }
 
     /// Largest radius (m).
@@ -67,6 +74,6 @@ impl Section {
 
     /// Whether node `i` lies on the axis (r ≤ 1e-12 r_max).
     pub fn on_axis(&self, i: usize) -> bool {
-        self.nodes[i][0] <= 1e-12 * self.r_max()
+        self.axis[i]
     }
 }
