@@ -445,7 +445,8 @@ impl ShaftSpec {
         let radii = self.radii();
         let mut lines = vec![0usize];
         for w in radii.windows(2) {
-            lines.push(lines[lines.len() - 1] + ((w[1] - w[0]) / h).ceil().max(1.0) as usize);
+            let k = ((w[1] - w[0]) / h).ceil().clamp(1.0, 1e12) as usize;
+            lines.push(lines[lines.len() - 1].saturating_add(k));
         }
         self.segments
             .iter()

@@ -1,5 +1,6 @@
 //! A mesh generated from the components file is used only when it is made from the geometry the
-//! file gives now (`gearfe_components::meshes`, the contract of `gearfe_msh::fresh`).
+//! file gives now (the 3-D shaft model, `model = "solid3d"`, and the bearings; the axisymmetric
+//! model makes its half-section in memory) (`gearfe_components::meshes`, the contract of `gearfe_msh::fresh`).
 //!
 //! Goal: the committed shaft and bearing meshes are fresh for the committed components file (so
 //! a run needs no gmsh); a changed shaft diameter (shaft1's body 40 → 30 mm) makes shaft1's mesh
@@ -44,9 +45,13 @@ fn changed(dir: &Path, body_m: &str, h_m: &str) -> (PathBuf, ComponentsFile) {
     // The first element size of the file is shaft1's.
     let h = "mesh_size_m = 0.005 ";
     assert!(text.contains(h), "the test's edit must apply");
+    // The 3-D model is the one that reads a mesh file: shaft1 (the first `model`) is set to it.
+    let model = "\nmodel = \"axisymmetric\"";
+    assert!(text.contains(model), "the test's edit must apply");
     let text = text
         .replacen(body, &new_body, 1)
-        .replacen(h, &format!("mesh_size_m = {h_m} "), 1);
+        .replacen(h, &format!("mesh_size_m = {h_m} "), 1)
+        .replacen(model, "\nmodel = \"solid3d\"", 1);
     let file = dir.join("pipelines/components.toml");
     std::fs::write(&file, text).unwrap();
     for f in ["shaft1.msh", "shaft1.geo"] {

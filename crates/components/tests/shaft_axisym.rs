@@ -182,13 +182,16 @@ fn a_changed_diameter_changes_the_result() {
 #[test]
 fn bad_axisymmetric_settings_are_errors_naming_file_and_field() {
     let text = std::fs::read_to_string(common::repo("pipelines/components.toml")).unwrap();
-    let one = |from: &str, to: &str| text.replacen(from, to, 1);
+    let one = |from: &str, to: &str| {
+        assert!(text.contains(from), "the test's edit must apply: {from}");
+        text.replacen(from, to, 1)
+    };
     let file = "components.toml";
     let cases = [
         (
             one(
-                "model = \"axisymmetric\"",
-                "model = \"axisymmetric\"\nnon_axisymmetric = [\"keyway in gear3_seat\"]",
+                "\nmodel = \"axisymmetric\"",
+                "\nmodel = \"axisymmetric\"\nnon_axisymmetric = [\"keyway in gear3_seat\"]",
             ),
             "shafts.shaft1.model",
             "keyway",
@@ -223,8 +226,8 @@ fn bad_axisymmetric_settings_are_errors_naming_file_and_field() {
     }
     // A declared feature is fine for the 3-D model.
     let t = one(
-        "model = \"axisymmetric\"",
-        "model = \"solid3d\"\nnon_axisymmetric = [\"keyway in gear3_seat\"]",
+        "\nmodel = \"axisymmetric\"",
+        "\nmodel = \"solid3d\"\nnon_axisymmetric = [\"keyway in gear3_seat\"]",
     );
     ComponentsFile::parse(&t, file).unwrap();
 }
