@@ -70,14 +70,16 @@ pub fn rule(re: &RefElement) -> crate::quadrature::Rule {
 
 /// Stiffness of element `x` (nodes (r, z), in `re`'s order) for harmonic `n`
 /// (Zienkiewicz, Taylor & Zhu §9.3; strains and axis conditions in [`super`]), Lamé constants
-/// `lambda`, `mu`: a row-major `3 nn × 3 nn` matrix in node-major DOFs (U, V, W). `tag` names
-/// the element in the error for a non-positive Jacobian or a quadrature point at r ≤ 0.
+/// `lambda`, `mu`: a row-major `3 nn × 3 nn` matrix in node-major DOFs (U, V, W), its entries
+/// computed for the components `comps` only (zero elsewhere). `tag` names the element in the
+/// error for a non-positive Jacobian or a quadrature point at r ≤ 0.
 pub fn stiffness(
     re: &RefElement,
     x: &[[f64; 2]],
     n: u32,
     lambda: f64,
     mu: f64,
+    comps: &[usize],
     tag: usize,
 ) -> Result<Vec<f64>, FemError> {
     let nn = x.len();
@@ -88,6 +90,7 @@ pub fn stiffness(
     let (mut sh, mut dn, mut d) = (vec![0.0; nn], vec![[0.0; 3]; nn], vec![[0.0; 2]; nn]);
     // B rows: 0 ε_r, 1 ε_θ, 2 ε_z, 3 γ_rz, 4 γ_rθ, 5 γ_zθ; columns 3a + (U, V, W).
     let mut b = vec![[0.0; 6]; nd];
+    let active: Vec<usize> = (0..nd).filter(|i| comps.contains(&(i % 3))).collect();
     for &(xi, wq) in rule(re) {
         let (r, _, det) = physical(re, x, xi, &mut sh, &mut dn, &mut d).ok_or_else(|| {
             FemError::Input(format!(
@@ -107,7 +110,7 @@ pub fn stiffness(
         }
         let w = wq * det * r;
         let l2m = lambda + 2.0 * mu;
-        for i in 0..nd {
+        for &i in &active {
             let bi = &b[i];
             // D B_i
             let db = [
@@ -118,11 +121,16 @@ pub fn stiffness(
                 cb * mu * bi[4],
                 cb * mu * bi[5],
             ];
-            for j in 0..nd {
+            for &j in active.iter().filter(|&&j| j >= i) {
                 let bj = &b[j];
                 let v: f64 = (0..6).map(|k| db[k] * bj[k]).sum();
                 ke[i * nd + j] += w * v;
             }
+        }
+    }
+    for i in 0..nd {
+        for j in 0..i {
+            ke[i * nd + j] = ke[j * nd + i];
         }
     }
     Ok(ke)

@@ -174,7 +174,7 @@ impl HarmonicSystem {
         for (tag, (kind, nodes)) in section.elements.iter().enumerate() {
             let re = RefElement::of(*kind).expect("checked in Section::new");
             let x: Vec<[f64; 2]> = nodes.iter().map(|&k| section.nodes[k]).collect();
-            let ke = stiffness(&re, &x, n, lambda, mu, tag)?;
+            let ke = stiffness(&re, &x, n, lambda, mu, comps, tag)?;
             let nd = 3 * nodes.len();
             let dofs: Vec<Option<(usize, f64)>> = nodes
                 .iter()
@@ -359,7 +359,7 @@ pub fn apply_stiffness(
     for (tag, (kind, nodes)) in section.elements.iter().enumerate() {
         let re = RefElement::of(*kind).expect("checked in Section::new");
         let x: Vec<[f64; 2]> = nodes.iter().map(|&k| section.nodes[k]).collect();
-        let ke = stiffness(&re, &x, n, lambda, mu, tag)?;
+        let ke = stiffness(&re, &x, n, lambda, mu, &[U, V, W], tag)?;
         let dofs: Vec<usize> = nodes
             .iter()
             .flat_map(|&k| (0..3).map(move |c| 3 * k + c))
