@@ -99,11 +99,8 @@ fn validation_stepped_shaft_twist_matches_sum_of_tl_over_gj() {
 #[test]
 fn validation_shaft_bending_matches_stepped_timoshenko_beam() {
     let c = common::validation();
-    let s = c
-        .shafts
-        .iter()
-        .find(|s| s.name == "bending_validation")
-        .unwrap();
+    let s = &c.shafts[1];
+    assert_eq!(s.name, "bending_validation");
     let r = shaft_axisym(s, &c.material, h(s)).unwrap();
     let fe = r.fe.bending.seat(&s.load_seat).unwrap();
     let beam = stepped_beam_bending(s, &c.material, 16, SeatSupport::Centre).unwrap();
