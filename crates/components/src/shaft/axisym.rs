@@ -84,7 +84,7 @@ pub fn half_section(shaft: &ShaftSpec, h: f64) -> Result<HalfSection, Components
     };
     let (ci, cj) = (2 * (r.len() - 1) + 1, 2 * (z.len() - 1) + 1);
     let coord = |v: &[f64], k: usize| {
-        if k % 2 == 0 {
+        if k.is_multiple_of(2) {
             v[k / 2]
         } else {
             0.5 * (v[k / 2] + v[k / 2 + 1])
