@@ -11,6 +11,7 @@ poisson_ratio = 0.3
 name = "s"
 mesh = "s.msh"
 mesh_size_m = 0.005
+axisymmetric = { element_size_m = 0.001 }
 torque_n_m = 1.0
 load_seat = "g1"
 react_seat = "g2"
