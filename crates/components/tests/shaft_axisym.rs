@@ -138,7 +138,12 @@ fn rig_shafts_agree_with_the_3d_model() {
         );
         assert!(e.abs() < 0.01 && e < 0.0, "{}: {:+.2} %", s.name, 100.0 * e);
         assert_eq!(r.fe.torsion.spread_rel, 0.0, "harmonic 1 does not twist");
-        gearfe_quoted::number(DOC, &format!("{}_axi_vs_3d_pct", s.name), 100.0 * e);
+        let key = match s.name.as_str() {
+            "shaft1" => "shaft1_axi_vs_3d_pct",
+            "shaft2" => "shaft2_axi_vs_3d_pct",
+            other => panic!("docs/results/shaft_torsion.md quotes no shaft `{other}`"),
+        };
+        gearfe_quoted::number(DOC, key, 100.0 * e);
     }
 }
 
