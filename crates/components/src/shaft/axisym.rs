@@ -253,32 +253,50 @@ pub fn shaft_axisym(
         .collect();
     let mat = material.fem();
     let fem = |e| ComponentsError::fem(what.clone())(e);
-    // Torsion.
-    let tors = HarmonicSystem::new(sec, &mat, 0, &[V]).map_err(fem)?;
-    let t = shaft.torque_n_m;
-    let q = tors
-        .solve(&[load.2.twist().load(t, tors.n_full())], &[react.2.twist()])
-        .map_err(fem)?;
-    let twist = load.2.twist().apply(&q[0]) - react.2.twist().apply(&q[0]);
-    // Axial.
-    let ax = HarmonicSystem::new(sec, &mat, 0, &[U, W]).map_err(fem)?;
-    let fb = shaft.bending_force_n;
-    let axial_loads: Vec<Vec<f64>> = gears
-        .iter()
-        .map(|(_, _, r)| r.axial().load(fb, ax.n_full()))
-        .collect();
-    let qa = ax.solve(&axial_loads, &[react.2.axial()]).map_err(fem)?;
+    let (t, fb) = (shaft.torque_n_m, shaft.bending_force_n);
+    // The three systems are independent: each factored and solved on its own thread (their
+    // results do not depend on the order).
+    let torsion_case = || -> Result<(f64, usize), gearfe_fem::FemError> {
+        let tors = HarmonicSystem::new(sec, &mat, 0, &[V])?;
+        let q = tors.solve(&[load.2.twist().load(t, tors.n_full())], &[react.2.twist()])?;
+        Ok((
+            load.2.twist().apply(&q[0]) - react.2.twist().apply(&q[0]),
+            tors.equations,
+        ))
+    };
+    let axial_case = || -> Result<(Vec<Vec<f64>>, usize), gearfe_fem::FemError> {
+        let ax = HarmonicSystem::new(sec, &mat, 0, &[U, W])?;
+        let loads: Vec<Vec<f64>> = gears
+            .iter()
+            .map(|(_, _, r)| r.axial().load(fb, ax.n_full()))
+            .collect();
+        Ok((ax.solve(&loads, &[react.2.axial()])?, ax.equations))
+    };
     // Harmonic 1: bending force and unit moment per gear seat.
-    let h1 = HarmonicSystem::new(sec, &mat, 1, &[U, V, W]).map_err(fem)?;
-    let mut loads = Vec::new();
-    for (_, zc, r) in &gears {
-        loads.push(r.lateral(*zc).load(fb, h1.n_full()));
-        loads.push(r.tilt().load(1.0, h1.n_full()));
-    }
-    let q1 = h1.solve(&loads, &bearings).map_err(fem)?;
+    let lateral_case = || -> Result<(Vec<Vec<f64>>, usize), gearfe_fem::FemError> {
+        let h1 = HarmonicSystem::new(sec, &mat, 1, &[U, V, W])?;
+        let mut loads = Vec::new();
+        for (_, zc, r) in &gears {
+            loads.push(r.lateral(*zc).load(fb, h1.n_full()));
+            loads.push(r.tilt().load(1.0, h1.n_full()));
+        }
+        Ok((h1.solve(&loads, &bearings)?, h1.equations))
+    };
+    let (tr, ar, lr) = std::thread::scope(|sc| {
+        let a = sc.spawn(axial_case);
+        let l = sc.spawn(lateral_case);
+        let tr = torsion_case();
+        (tr, a.join(), l.join())
+    });
+    let joined = |what: &str| {
+        ComponentsError::input(what.to_string(), "the solver thread panicked".to_string())
+    };
+    let (twist, n0) = tr.map_err(fem)?;
+    let (qa, na) = ar.map_err(|_| joined(&what))?.map_err(fem)?;
+    let (q1, n1) = lr.map_err(|_| joined(&what))?.map_err(fem)?;
     let n = shaft.positions;
     let position_deg: Vec<f64> = (0..n).map(|k| 360.0 * k as f64 / n as f64).collect();
-    let unknowns = tors.equations + ax.equations + h1.equations;
+    let unknowns = n0 + na + n1;
     let torsion =
         super::torsion::from_twists(shaft, material, position_deg, &vec![twist; n + 1], unknowns)?;
     let mut seats = Vec::new();
