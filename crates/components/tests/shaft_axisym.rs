@@ -5,7 +5,7 @@
 //! Przemieniecki, *Theory of Matrix Structural Analysis* (1968) §5.6 (stepped Timoshenko beam);
 //! Maxwell–Betti reciprocity (the seat's lateral flexibility is symmetric).
 //! Mesh: the structured quad8 half-section made from the segments, element size from the
-//! components file (1 mm for the rig shafts and the validation shafts) or the refinement
+//! components file (2 mm for the rig shafts, 1 mm for the validation shafts) or the refinement
 //! sequence below. BCs: as the 3-D model (`shaft::torsion`, `shaft::bending`): ring couplings
 //! on the seats, react seat held in rz and z, bearing seats radial pins.
 //! Goals: torsion converged to < 0.1 % at the committed size; the validation shafts as the 3-D
@@ -42,12 +42,12 @@ fn rig() -> &'static (ComponentsFile, Vec<AxisymFe>) {
 }
 
 /// Rig shaft 1 (four steps on the torque path): the seat-to-seat twist at h = 4, 2, 1, 0.5 mm.
-/// The change from the committed 1 mm to 0.5 mm is below 0.1 %, and the changes shrink.
+/// The change from the committed 2 mm to 1 mm is below 0.1 %, and the changes shrink.
 #[test]
 fn stepped_shaft_torsion_converges_under_refinement() {
     let c = common::pipeline();
     let s = &c.shafts[0];
-    assert_eq!(h(s), 1e-3, "the committed size this study justifies");
+    assert_eq!(h(s), 2e-3, "the committed size this study justifies");
     let hs = [4e-3, 2e-3, 1e-3, 0.5e-3];
     let k: Vec<f64> = hs
         .iter()
@@ -74,7 +74,7 @@ fn stepped_shaft_torsion_converges_under_refinement() {
     {
         gearfe_quoted::number(DOC, key, k[i]);
     }
-    gearfe_quoted::number(DOC, "conv_change_1mm_pct", 100.0 * d[2]);
+    gearfe_quoted::number(DOC, "conv_change_2mm_pct", 100.0 * d[1]);
 }
 
 /// The validation stepped shaft (d 30 × 100 then d 40 × 100 mm, end faces on ring couplings):
@@ -199,17 +199,17 @@ fn bad_axisymmetric_settings_are_errors_naming_file_and_field() {
             "keyway",
         ),
         (
-            one("element_size_m = 0.001", "element_size_m = 0.0"),
+            one("element_size_m = 0.002", "element_size_m = 0.0"),
             "shafts.shaft1.axisymmetric.element_size_m",
             "positive",
         ),
         (
-            one("element_size_m = 0.001", "element_size_m = 1e-6"),
+            one("element_size_m = 0.002", "element_size_m = 1e-6"),
             "shafts.shaft1.axisymmetric.element_size_m",
             "quad8 elements",
         ),
         (
-            one("axisymmetric = { element_size_m = 0.001 }", ""),
+            one("axisymmetric = { element_size_m = 0.002 }", ""),
             "shafts.shaft1.axisymmetric",
             "missing",
         ),
