@@ -233,11 +233,21 @@ fn fe_stiffness_feeds_the_lpm() {
             .unwrap();
         assert_eq!(!model.starts_with("analytical"), fe, "{b}: {model}");
     }
-    // Provenance of the component meshes, as for the gears.
+    // Provenance of the component models: the rig's shafts are axisymmetric, their
+    // half-section made from the components file (no mesh file read), with its element size.
     for sh in ["shaft1", "shaft2"] {
-        let m = &s["shafts"][sh]["load_cases"][0]["fe"]["mesh"];
-        assert_eq!(m["sha256"].as_str().unwrap().len(), 64, "{sh}: {m}");
-        assert!(m["elements"]["tet10"].as_u64().unwrap() > 1000, "{sh}: {m}");
+        let fe = &s["shafts"][sh]["load_cases"][0]["fe"];
+        assert!(
+            fe["model"].as_str().unwrap().starts_with("axisymmetric"),
+            "{sh}: {fe}"
+        );
+        let m = &fe["mesh"];
+        assert!(m["element_size_m"].as_f64().unwrap() > 0.0, "{sh}: {m}");
+        assert!(m.get("sha256").is_none(), "{sh}: no mesh file: {m}");
+        assert!(
+            fe["axial_tilt"].is_array() || fe["axial_tilt"].is_object(),
+            "{sh}: {fe}"
+        );
     }
     for p in s["bearings"]["NJ306"]["load_cases"][0]["fe"]["provenance"]
         .as_array()

@@ -24,7 +24,7 @@ pub struct Entries {
 /// The load case of an FE torsion result, with its per-position table (and `extra`) under `fe`.
 pub fn shaft_entry(s: &ShaftTorsion, extra: serde_json::Value) -> ShaftLoadCase {
     let mut fe = serde_json::json!({
-        "method": "3-D tet10 FE (gearfe-fem): torque on one gear seat's distributing coupling, reacted at the other's; bearing seats held radially; twist = the load seat's work-conjugate rotation (not eq 30)",
+        "method": "FE of the shaft (its model: `model`): torque on one gear seat's distributing coupling, reacted at the other's; bearing seats held radially; twist = the load seat's work-conjugate rotation (not eq 30)",
         "position_deg": s.position_deg,
         "k_n_m_per_rad": s.k_n_m_per_rad,
         "spread_rel": s.spread_rel,

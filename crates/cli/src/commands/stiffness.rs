@@ -15,6 +15,7 @@
 //! pairs (the FE mesh cycle's per-pair stiffness; secant = tangent and no-load separation 0 for
 //! this linear FE of ideal involutes).
 
+use gearfe_components::components_file::ShaftModel;
 use gearfe_gear::fe::cracked::{cracked_stage, CrackedMeshStiffness};
 use gearfe_gear::fe::mesh_cycle::CyclePoint;
 use gearfe_gear::fe::stage::{pair_curves, CurveStats, CycleCurve};
@@ -404,7 +405,8 @@ fn with_provenance(mut entry: MeshLoadCase, s: &StageStiffness) -> Result<MeshLo
 }
 
 /// Provenance of the shafts' and FE bearings' meshes in their entries' `fe`, as for the
-/// gears: each shaft's `fe.mesh` {file, sha256, elements}, and `sha256` and `elements` on every
+/// gears: each 3-D shaft's `fe.mesh` {file, sha256, elements} (an axisymmetric shaft's says its
+/// half-section is made from the components file, and its element size), and `sha256` and `elements` on every
 /// entry of a bearing's `fe.provenance` that names a mesh; each mesh is also added to `inputs`.
 fn add_component_provenance(
     file: &mut StiffnessFile,
@@ -419,6 +421,19 @@ fn add_component_provenance(
         else {
             continue;
         };
+        if let Some(a) = sh
+            .axisymmetric
+            .as_ref()
+            .filter(|_| sh.model == ShaftModel::Axisymmetric)
+        {
+            // No mesh file is read: the half-section is made from the components file (an
+            // input of the entry already).
+            fe["mesh"] = serde_json::json!({
+                "half_section": "structured quad8, made from the components file's segments",
+                "element_size_m": a.element_size_m,
+            });
+            continue;
+        }
         let path = c.path(&sh.mesh);
         let (sha256, elements) = mesh_file(&path)?;
         fe["mesh"] = serde_json::json!({

@@ -17,7 +17,7 @@ use crate::commands::stiffness::{
 };
 use gearfe_components::bearing::fe::mesh_paths;
 use gearfe_components::bearing::phases;
-use gearfe_components::components_file::ComponentsFile;
+use gearfe_components::components_file::{ComponentsFile, ShaftModel};
 use gearfe_components::meshes::Meshing;
 use gearfe_gear::fe::cracked::crack_meshes_for_level;
 use gearfe_gear::fe::stage::model_mesh;
@@ -58,7 +58,14 @@ const DEFORMED_SVG: &str = "bearing_deformed.svg";
 /// decides whether the mesh is fresh). `c` is the run's [`Rig::components_for_level`]. Files
 /// that do not exist yet are left out: the step itself reports or makes them.
 fn components_inputs(c: &ComponentsFile) -> Vec<PathBuf> {
-    let mut files: Vec<PathBuf> = c.shafts.iter().map(|s| c.path(&s.mesh)).collect();
+    // An axisymmetric shaft's half-section is made from the components file itself; only the
+    // 3-D model reads a mesh.
+    let mut files: Vec<PathBuf> = c
+        .shafts
+        .iter()
+        .filter(|s| s.model == ShaftModel::Solid3d)
+        .map(|s| c.path(&s.mesh))
+        .collect();
     for b in c.bearings.iter().filter(|b| b.fe.is_some()) {
         for (phase, _) in phases(b) {
             if let Some((msh, geo)) = mesh_paths(c, b, phase) {
@@ -301,12 +308,19 @@ mod tests {
         assert_eq!(names, want);
     }
 
-    /// The committed rig: both shaft meshes always, the bearing meshes only of the bearings
-    /// computed by FE (the others are not read, so they do not key the cache).
+    /// The committed rig: a shaft's mesh only when its 3-D model runs (the rig's shafts are
+    /// axisymmetric), the bearing meshes only of the bearings computed by FE (the others are not
+    /// read, so they do not key the cache).
     #[test]
     fn components_inputs_of_the_committed_part_file() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
         let c = ComponentsFile::load(&root.join("pipelines/components.toml")).unwrap();
+        assert!(components_inputs(&c)
+            .iter()
+            .all(|f| !f.ends_with("shaft1.msh")));
+        let mut c3d = c.clone();
+        c3d.shafts[0].model = ShaftModel::Solid3d;
+        let c = c3d;
         let names = |fe: &[&str]| -> Vec<String> {
             let mut c = c.clone();
             for b in &mut c.bearings {
@@ -319,7 +333,7 @@ mod tests {
                 .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
                 .collect()
         };
-        assert_eq!(names(&[]), ["shaft1.msh", "shaft2.msh"]);
+        assert_eq!(names(&[]), ["shaft1.msh"]);
         let with_fe = names(&["NJ306", "NJ308"]);
         for f in [
             "shaft1.msh",
