@@ -65,6 +65,81 @@ pub fn nested_dissection(
     Ok(perm)
 }
 
+/// METIS 5's multilevel nested dissection (`METIS_NodeND`; Karypis & Kumar, "A fast and high
+/// quality multilevel scheme for partitioning irregular graphs", SIAM J. Sci. Comput. 20, 1998)
+/// of the same compressed node graph as [`nested_dissection`], the vertex weights being the
+/// unknowns per node. Same contract: `perm[new] = old`. Only with the cargo feature `metis`
+/// (METIS is built from source by `metis-sys`). METIS runs serially with a fixed seed, so the
+/// permutation does not depend on the thread count.
+#[cfg(feature = "metis")]
+pub fn metis(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> Result<Vec<usize>, String> {
+    use metis_sys as m;
+    check_pattern(n, col_ptr, row_idx)?;
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    if n > u32::MAX as usize {
+        return Err(format!(
+            "{n} unknowns: the METIS ordering supports < 2³² unknowns"
+        ));
+    }
+    let (members_ptr, g) = compress(n, col_ptr, row_idx);
+    let ns = g.weight.len();
+    if ns <= 2 || g.adj.is_empty() {
+        return Ok((0..n).collect());
+    }
+    let big = |what: &str| format!("{what} exceed METIS's 32-bit indices");
+    let to_idx = |v: usize, what: &str| m::idx_t::try_from(v).map_err(|_| big(what));
+    let mut nv = to_idx(ns, "the nodes")?;
+    to_idx(g.adj.len(), "the node graph's edges")?;
+    let mut xadj: Vec<m::idx_t> = g.ptr.iter().map(|&p| p as m::idx_t).collect();
+    let mut adjncy: Vec<m::idx_t> = g.adj.iter().map(|&v| v as m::idx_t).collect();
+    let mut vwgt: Vec<m::idx_t> = g.weight.iter().map(|&w| w as m::idx_t).collect();
+    let mut options = [0 as m::idx_t; m::METIS_NOPTIONS as usize];
+    let (mut perm, mut iperm) = (vec![0 as m::idx_t; ns], vec![0 as m::idx_t; ns]);
+    // One METIS call at a time: the vendored GKlib's allocator bookkeeping is not documented
+    // as re-entrant.
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let status = {
+        let _guard = LOCK.lock().unwrap_or_else(|e| e.into_inner());
+        // SAFETY: every array has the length METIS_NodeND reads or writes (nvtxs + 1 for xadj,
+        // xadj[nvtxs] for adjncy, nvtxs for vwgt, perm and iperm, METIS_NOPTIONS options); the
+        // graph is symmetric without self loops, as `compress` builds it.
+        unsafe {
+            m::METIS_SetDefaultOptions(options.as_mut_ptr());
+            options[m::moptions_et_METIS_OPTION_NUMBERING as usize] = 0;
+            options[m::moptions_et_METIS_OPTION_SEED as usize] = 1;
+            m::METIS_NodeND(
+                &mut nv,
+                xadj.as_mut_ptr(),
+                adjncy.as_mut_ptr(),
+                vwgt.as_mut_ptr(),
+                options.as_mut_ptr(),
+                perm.as_mut_ptr(),
+                iperm.as_mut_ptr(),
+            )
+        }
+    };
+    if status != m::rstatus_et_METIS_OK {
+        return Err(format!(
+            "METIS_NodeND failed (status {status}) on {ns} nodes"
+        ));
+    }
+    let mut out = Vec::with_capacity(n);
+    for &s in &perm {
+        let s = usize::try_from(s).map_err(|_| format!("METIS returned vertex {s}"))?;
+        let r = members_ptr
+            .get(s..s + 2)
+            .ok_or(format!("METIS returned vertex {s}"))?;
+        out.extend(r[0]..r[1]);
+    }
+    let mut seen = vec![false; n];
+    if out.len() != n || out.iter().any(|&i| std::mem::replace(&mut seen[i], true)) {
+        return Err("METIS_NodeND returned no permutation".into());
+    }
+    Ok(out)
+}
+
 /// The inverse of a permutation: `inv[perm[i]] = i`.
 pub fn inverse(perm: &[usize]) -> Vec<usize> {
     let mut inv = vec![0; perm.len()];

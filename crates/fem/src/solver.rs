@@ -27,6 +27,10 @@ pub enum Ordering {
     Identity,
     /// Nested dissection of the node graph ([`crate::ordering`]), AMD on the small parts.
     NestedDissection,
+    /// METIS 5's nested dissection of the node graph (`ordering::metis`), only in a build
+    /// with the cargo feature `metis` (`cargo build --release --features gearfe-fem/metis`);
+    /// without it the factorization is an error saying so.
+    Metis,
     /// Both AMD and nested dissection are analysed symbolically (cheap: a few percent of a
     /// 3-D factorization) and the one with fewer flops is factored. ND wins on compact 3-D
     /// parts above ~100k DOF (`bench/README.md`: 72 s vs 135 s at 270k DOF), AMD on small or
@@ -162,16 +166,35 @@ fn symbolic(
         Ordering::Identity => {
             factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Identity, params)
         }
-        Ordering::NestedDissection => {
+        Ordering::NestedDissection | Ordering::Metis => {
             let n = a.nrows();
-            let fwd = crate::ordering::nested_dissection(n, a.col_ptr(), a.row_idx())
-                .map_err(FactorError::Solver)?;
+            let fwd = custom(ordering, n, a.col_ptr(), a.row_idx()).map_err(FactorError::Solver)?;
             let inv = crate::ordering::inverse(&fwd);
             let perm = PermRef::new_checked(&fwd, &inv, n);
             factorize_symbolic_cholesky(a, Side::Lower, SymmetricOrdering::Custom(perm), params)
         }
     }
     .map_err(err)
+}
+
+/// The permutation (`perm[new] = old`) of the orderings computed here rather than by faer.
+fn custom(
+    ordering: Ordering,
+    n: usize,
+    col_ptr: &[usize],
+    row_idx: &[usize],
+) -> Result<Vec<usize>, String> {
+    match ordering {
+        #[cfg(feature = "metis")]
+        Ordering::Metis => crate::ordering::metis(n, col_ptr, row_idx),
+        #[cfg(not(feature = "metis"))]
+        Ordering::Metis => Err(
+            "the METIS ordering needs a build with the cargo feature `metis` \
+             (cargo build --release --features gearfe-fem/metis)"
+                .into(),
+        ),
+        _ => crate::ordering::nested_dissection(n, col_ptr, row_idx),
+    }
 }
 
 /// Fill of `ordering` on a lower-triangle pattern without the numeric factorization:

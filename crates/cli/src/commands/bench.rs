@@ -1,4 +1,4 @@
-//! `gearfe bench [--size N] [--cases K] [--ordering auto|amd|nd] [--ccx]`: times the solver on a
+//! `gearfe bench [--size N] [--cases K] [--ordering auto|amd|nd|metis] [--ccx [--repeat R]]`: times the solver on a
 //! tet10 cantilever block (`--mode block`, the default; `--mode tooth3d|convergence3d` are the
 //! 3-D gear tooth jobs of `bench_tooth.rs`, which reuse the ccx runner here; the CalculiX deck
 //! writer and reader are [`gearfe_fem::calculix`]):
@@ -11,7 +11,9 @@
 //! (flops Σ c_j² of [`gearfe_fem::solver::FactorStats`] / numeric time), nnz(L), and the peak
 //! resident memory of this process (`VmHWM`). CalculiX: its whole run for 1 step, and for K
 //! steps in one run (one input read; ccx factors again in every step), and the largest nodal
-//! displacement difference relative to the largest displacement.
+//! displacement difference relative to the largest displacement. `--repeat R` runs gearfe's
+//! one-case job and ccx's one-step run alternately R times and prints each pair and the medians
+//! (the issue-14 single-case comparison); it skips the K-step ccx run.
 
 use gearfe_fem::calculix::{read_dat, write_deck};
 use gearfe_fem::{assemble, factorize_with, solve, Analysis, LoadCase, LoadKind, Material};
@@ -48,10 +50,20 @@ pub struct Args {
     /// Number of load cases solved with the one factor.
     #[arg(long, default_value_t = 17)]
     pub cases: usize,
-    /// Fill-reducing ordering: auto (the cheaper of the two, as `gearfe static` does), amd or
-    /// nd (nested dissection).
+    /// Fill-reducing ordering: auto (the cheaper of AMD and nd, as `gearfe static` does), amd,
+    /// nd (our nested dissection) or metis (METIS's, in a build with the cargo feature
+    /// `gearfe-fem/metis`).
     #[arg(long, default_value = "auto")]
     pub ordering: String,
+    /// With `--ccx`: gearfe's one-case job and ccx's one-step run, alternated this many times
+    /// (the medians and their ratio are printed; the K-step ccx run, and in tooth3d the
+    /// independent runs, are skipped when > 1).
+    #[arg(long, default_value_t = 1)]
+    pub repeat: usize,
+    /// Only the symbolic analysis: nnz(L), flops and the time of every ordering on the job's
+    /// matrix (block, tooth3d), no numeric factorization.
+    #[arg(long)]
+    pub fill_only: bool,
     /// Also run CalculiX (`ccx`) on the same job and compare.
     #[arg(long)]
     pub ccx: bool,
@@ -72,6 +84,114 @@ const NODES_PER_VOLUME: f64 = 7.65;
 fn case_force(j: usize, k: usize) -> [f64; 3] {
     let t = std::f64::consts::PI * j as f64 / k.max(1) as f64;
     [1e3 * t.sin(), -1e4 * t.sin(), -1e4 * t.cos()]
+}
+
+/// `--ordering` as a [`Ordering`].
+pub(super) fn parse_ordering(s: &str) -> Result<Ordering, String> {
+    match s {
+        "amd" => Ok(Ordering::Amd),
+        "nd" => Ok(Ordering::NestedDissection),
+        "metis" => Ok(Ordering::Metis),
+        "auto" => Ok(Ordering::Auto),
+        o => Err(format!("--ordering {o}: expected auto, amd, nd or metis")),
+    }
+}
+
+/// The ordering's name as `--ordering` spells it.
+pub(super) fn ordering_name(o: Ordering) -> &'static str {
+    match o {
+        Ordering::Amd => "amd",
+        Ordering::NestedDissection => "nd",
+        Ordering::Metis => "metis",
+        Ordering::Auto => "auto",
+        Ordering::Identity => "identity",
+    }
+}
+
+/// The machine's load average over 1, 5 and 15 minutes (`/proc/loadavg`).
+pub(super) fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "unknown".into())
+}
+
+/// The threads the factorization runs on (rayon's pool; `RAYON_NUM_THREADS` sets it).
+pub(super) fn threads() -> usize {
+    rayon::current_num_threads()
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
+/// `repeat` paired runs, gearfe first in odd-numbered pairs and ccx first in even-numbered
+/// ones (so that a load change on the machine hits both alike); `ours` returns (its wall time,
+/// factorization GFLOP/s), `ccx` its wall time. Prints every pair and the medians; returns the
+/// medians (gearfe, ccx).
+pub(super) fn paired(
+    repeat: usize,
+    mut ours: impl FnMut() -> Result<(f64, f64), String>,
+    mut ccx: impl FnMut() -> Result<f64, String>,
+) -> Result<(f64, f64), String> {
+    println!(
+        "\n{repeat} paired one-case runs, {} threads, load average {} at the start:",
+        threads(),
+        load_average()
+    );
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for r in 0..repeat {
+        let ((x, rate), y) = if r % 2 == 0 {
+            let x = ours()?;
+            (x, ccx()?)
+        } else {
+            let y = ccx()?;
+            (ours()?, y)
+        };
+        println!(
+            "  pair {}: gearfe {x:.2} s (factorization {rate:.1} GFLOP/s), ccx {y:.2} s, ccx/gearfe {:.2}",
+            r + 1,
+            y / x
+        );
+        a.push(x);
+        b.push(y);
+    }
+    let (ma, mb) = (median(&mut a), median(&mut b));
+    println!(
+        "  median of {repeat}: gearfe {ma:.2} s, ccx {mb:.2} s, ccx/gearfe {:.2} (load average {} at the end)",
+        mb / ma,
+        load_average()
+    );
+    Ok((ma, mb))
+}
+
+/// Prints nnz(L), flops Σ c_j² and the ordering + symbolic time of AMD, our nested
+/// dissection and METIS (where the build has it) on the assembled `sys`.
+pub(super) fn print_fills(sys: &gearfe_fem::System) -> Result<(), String> {
+    println!(
+        "  {:<8} {:>12} {:>12} {:>14}",
+        "ordering", "nnz(L)", "flops", "symbolic (s)"
+    );
+    for o in [Ordering::Amd, Ordering::NestedDissection, Ordering::Metis] {
+        let t = Instant::now();
+        match gearfe_fem::solver::fill(sys.n, &sys.col_ptr, &sys.row_idx, o) {
+            Ok((l, f)) => println!(
+                "  {:<8} {:>12.3e} {:>12.3e} {:>14.2}",
+                ordering_name(o),
+                l as f64,
+                f,
+                t.elapsed().as_secs_f64()
+            ),
+            Err(e) if o == Ordering::Metis => println!("  metis    ({e:?})"),
+            Err(e) => return Err(format!("{e:?}")),
+        }
+    }
+    Ok(())
 }
 
 /// Peak resident memory of this process (MiB), from `VmHWM` in /proc/self/status.
@@ -135,6 +255,8 @@ fn make_mesh(dir: &Path, size: usize) -> Result<PathBuf, String> {
 /// Our timings and results.
 struct Ours {
     n: usize,
+    ordering: Ordering,
+    flops: f64,
     times: Vec<(&'static str, f64)>,
     nnz_l: usize,
     gflops: f64,
@@ -183,6 +305,8 @@ fn run_ours(
     let s = &f.stats;
     let ours = Ours {
         n: sys.n,
+        ordering: s.ordering,
+        flops: s.flops,
         times: vec![
             ("read mesh", read_s),
             ("model + loads", model_s),
@@ -260,29 +384,37 @@ pub fn run(args: Args) -> Result<(), String> {
             ))
         }
     }
-    let ordering = match args.ordering.as_str() {
-        "amd" => Ordering::Amd,
-        "nd" => Ordering::NestedDissection,
-        "auto" => Ordering::Auto,
-        o => return Err(format!("--ordering {o}: expected auto, amd or nd")),
-    };
-    if args.size < 1000 || args.cases == 0 {
-        return Err("--size must be ≥ 1000 unknowns and --cases ≥ 1".into());
+    let ordering = parse_ordering(&args.ordering)?;
+    if args.size < 1000 || args.cases == 0 || args.repeat == 0 {
+        return Err("--size must be ≥ 1000 unknowns, --cases and --repeat ≥ 1".into());
     }
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let msh = make_mesh(&args.out, args.size)?;
     let t = Instant::now();
     let mesh = gearfe_msh::read(&msh).map_err(|e| e.to_string())?;
     let read_s = t.elapsed().as_secs_f64();
+    if args.fill_only {
+        let e = |e: gearfe_fem::FemError| e.to_string();
+        let mut m = Model::new(&mesh, Analysis::Solid3d, STEEL, 1.0).map_err(e)?;
+        m.fix_group("clamp", &[0, 1, 2], None).map_err(e)?;
+        let sys = assemble(&m).map_err(e)?;
+        println!(
+            "gearfe bench: tet10 block, {} nodes, {} unknowns, symbolic analysis only",
+            mesh.nodes.len(),
+            sys.n
+        );
+        return print_fills(&sys);
+    }
     let (ours, cases, clamp) = run_ours(&mesh, read_s, args.cases, ordering)?;
     let k = args.cases;
     println!(
-        "gearfe bench: tet10 block, {} nodes, {} unknowns, ordering {}",
+        "gearfe bench: tet10 block, {} nodes, {} unknowns, ordering {} (asked: {})",
         mesh.nodes.len(),
         ours.n,
+        ordering_name(ours.ordering),
         args.ordering
     );
-    println!("threads: {}", rayon_threads());
+    println!("threads: {}, load average {}", threads(), load_average());
     for (what, s) in &ours.times {
         println!("  {what:<28} {s:9.3} s");
     }
@@ -293,6 +425,7 @@ pub fn run(args: Args) -> Result<(), String> {
         ours.solve_k
     );
     println!("  {:<28} {:9.3e}", "nnz(L)", ours.nnz_l as f64);
+    println!("  {:<28} {:9.3e}", "flops (Σ c_j²)", ours.flops);
     println!("  {:<28} {:9.2} GFLOP/s", "factorization rate", ours.gflops);
     if let Some(p) = ours.peak_mib {
         println!("  {:<28} {:9.0} MiB", "peak memory (VmHWM)", p);
@@ -318,6 +451,25 @@ pub fn run(args: Args) -> Result<(), String> {
         &cases[..1],
     )
     .map_err(e)?;
+    if args.repeat > 1 {
+        let (_, solver) = run_ccx(dir, "bench1")?;
+        println!("CalculiX equation solver: {solver}");
+        let ours1 = || {
+            let t = Instant::now();
+            let mesh = gearfe_msh::read(&msh).map_err(|e| e.to_string())?;
+            let read_s = t.elapsed().as_secs_f64();
+            let (o, _, _) = run_ours(&mesh, read_s, 1, ordering)?;
+            Ok((
+                o.times.iter().map(|t| t.1).sum::<f64>() + o.solve1,
+                o.gflops,
+            ))
+        };
+        paired(args.repeat, ours1, || run_ccx(dir, "bench1").map(|r| r.0))?;
+        let steps = read_dat(&dir.join("bench1.dat"), mesh.nodes.len()).map_err(e)?;
+        let (diff, _) = largest_difference(&ours.u[..1], &steps);
+        println!("  max |u_ccx − u_gearfe| / max |u_gearfe|, case 0: {diff:.2e}");
+        return Ok(());
+    }
     write_deck(&dir.join("benchk.inp"), title, &mesh, STEEL, &clamp, &cases).map_err(e)?;
     let (c1, solver) = run_ccx(dir, "bench1")?;
     let (ck, _) = run_ccx(dir, "benchk")?;
@@ -346,8 +498,4 @@ pub fn run(args: Args) -> Result<(), String> {
         );
     }
     Ok(())
-}
-
-fn rayon_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
 }

@@ -20,14 +20,20 @@
 //! vertices lie on the flank; the chord of a 0.4 mm edge on the flank (radius of curvature
 //! ≳ 10 mm) is off it by h²/(8R) ≈ 2 µm.
 //!
+//! With `--ccx --repeat R` (R > 1) tooth3d runs instead R alternated pairs of gearfe's one-case
+//! job (assembly, factorization with `--ordering`, one solve) and ccx's one-step run.
+//!
 //! `convergence3d`: the tooth stiffness (eqs 25–26, the rigid motion of the tooth section,
 //! `gearfe_gear::fe::tooth`) at every position on each of `--levels` (gmsh `refine`), and its
 //! relative change from each level to the next: the 3-D convergence study that issue 4 puts in
 //! the benchmark command, not in the test suite.
 
-use super::bench::{largest_difference, peak_mib, run_ccx, Args};
+use super::bench::{
+    largest_difference, ordering_name, paired, parse_ordering, peak_mib, print_fills, run_ccx,
+    threads, Args,
+};
 use gearfe_fem::calculix::{read_dat, write_deck};
-use gearfe_fem::{assemble, factorize, solve, Analysis, FemError};
+use gearfe_fem::{assemble, factorize, factorize_with, solve, Analysis, FemError};
 use gearfe_gear::fe::mesh_tooth::load_positions;
 use gearfe_gear::fe::tooth::{
     solve_positions, tooth_stiffness, LoadPosition, SectionSpec, ToothStiffness,
@@ -143,6 +149,18 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
     let n = t.positions.len();
     let fe = t.p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
     let e = |e: FemError| format!("{}: {e}", t.file.display());
+    if args.fill_only {
+        let mut m =
+            gearfe_fem::Model::new(&t.mesh, Analysis::Solid3d, fe.material(), 1.0).map_err(e)?;
+        m.fix_group("bore", &[0, 1, 2], None).map_err(e)?;
+        let sys = assemble(&m).map_err(e)?;
+        println!(
+            "gearfe bench --mode tooth3d: {} ({} unknowns), symbolic analysis only",
+            t.file.display(),
+            sys.n
+        );
+        return print_fills(&sys);
+    }
     // One factorization, N solves: the bore fixed, the gear file's force normal to the flank on
     // each strip.
     let solved = solve_positions(
@@ -163,6 +181,9 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
     let (nnz_l, flops) = (solved.factor_stats.nnz_l, solved.factor_stats.flops);
     let dofs = solved.dofs;
     let one = asm + fac + sol;
+    if args.ccx && args.repeat > 1 {
+        return paired_tooth(args, &t, &dir, &solved, &bore);
+    }
     // N independent runs.
     let (mut ia, mut ifs) = (0.0, 0.0);
     let mut ui = Vec::with_capacity(n);
@@ -188,9 +209,11 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     );
     println!(
-        "  nnz(L) {:.3e}, flops Σc² {:.3e}, peak memory {:.0} MiB",
+        "  ordering {}, nnz(L) {:.3e}, flops Σc² {:.3e} ({:.1} GFLOP/s), peak memory {:.0} MiB",
+        ordering_name(solved.factor_stats.ordering),
         nnz_l as f64,
         flops,
+        flops / solved.factor_stats.numeric_s.max(1e-9) / 1e9,
         peak_mib().unwrap_or(f64::NAN)
     );
     println!("  one factorization: model and assembly {asm:.2} s, factorization {fac:.2} s, {n} solves {sol:.2} s, total {one:.2} s");
@@ -254,6 +277,65 @@ pub fn run_tooth(args: &Args) -> Result<(), String> {
     println!("  (gearfe: assembly, factorization and solves, without reading the mesh; ccx: its whole run)");
     println!("  max |u_ccx − u_gearfe| / max |u_gearfe| over {n} cases: {diff:.2e} (case {j}, node {}, u{})",
         i / 3 + 1, ["x", "y", "z"][i % 3]);
+    Ok(())
+}
+
+/// `--mode tooth3d --ccx --repeat R`: R alternated pairs of gearfe's one-case job on the model
+/// of `solved` (assembly, factorization with `--ordering`, one solve; the mesh read and the
+/// model built once) and ccx's one-step run of the same case.
+fn paired_tooth(
+    args: &Args,
+    t: &Tooth3d,
+    dir: &Path,
+    solved: &gearfe_gear::fe::tooth::PositionSolves<'_>,
+    bore: &[usize],
+) -> Result<(), String> {
+    let ordering = parse_ordering(&args.ordering)?;
+    let fe = t.p.fe.as_ref().ok_or("the gear file has no [fe] table")?;
+    let e = |e: FemError| format!("{}: {e}", t.file.display());
+    let (model, cases) = (&solved.model, &solved.cases);
+    let title = format!("gearfe bench tooth3d: {} (one case)", t.m.msh);
+    write_deck(
+        &dir.join("tooth1.inp"),
+        &title,
+        &t.mesh,
+        fe.material(),
+        bore,
+        &cases[..1],
+    )
+    .map_err(e)?;
+    let (_, solver) = run_ccx(dir, "tooth1")?;
+    let last = std::cell::RefCell::new(None);
+    let ours = || {
+        let t0 = Instant::now();
+        let s = assemble(model).map_err(e)?;
+        let f = factorize_with(model, &s, ordering).map_err(e)?;
+        let u = solve(&s, &f, &cases[..1]);
+        let wall = t0.elapsed().as_secs_f64();
+        let st = &f.stats;
+        let rate = st.flops / st.numeric_s.max(1e-9) / 1e9;
+        *last.borrow_mut() = Some((st.clone(), u));
+        Ok((wall, rate))
+    };
+    let first = ours()?;
+    let st = last.borrow().as_ref().ok_or("no run")?.0.clone();
+    println!(
+        "gearfe bench --mode tooth3d: {} ({} unknowns), {} threads; ordering {} (asked: {}), nnz(L) {:.3e}, flops Σc² {:.3e}, ordering + symbolic {:.2} s; CalculiX: {solver}",
+        t.file.display(),
+        st.n,
+        threads(),
+        ordering_name(st.ordering),
+        args.ordering,
+        st.nnz_l as f64,
+        st.flops,
+        st.symbolic_s
+    );
+    println!("  warm-up run: {:.2} s ({:.1} GFLOP/s)", first.0, first.1);
+    paired(args.repeat, ours, || run_ccx(dir, "tooth1").map(|r| r.0))?;
+    let steps = read_dat(&dir.join("tooth1.dat"), t.mesh.nodes.len()).map_err(e)?;
+    let (_, u) = last.into_inner().ok_or("no run")?;
+    let (diff, _) = largest_difference(&u, &steps);
+    println!("  max |u_ccx − u_gearfe| / max |u_gearfe|, case 0: {diff:.2e}");
     Ok(())
 }
 
