@@ -284,9 +284,19 @@ fn run_chain_cache_and_sensitivity() {
         assert!(err.contains(needle), "`{err}` lacks `{needle}`");
     }
 
-    // The gear file back, shaft1's body 40 → 30 mm in the components file, gmsh absent: the
-    // shaft mesh is stale and refused before any FE, naming the mesh, the file and the fix.
+    // The gear file back, shaft1's body 40 → 30 mm in the components file, gmsh absent. The
+    // rig's shafts are the harmonic model, whose half-section is the file's geometry: the run
+    // needs no mesh and shaft1's k_t drops (issue 14: a changed diameter changes the result).
+    // The same shaft on its 3-D model: the mesh is stale and refused before any FE, naming the
+    // mesh, the file and the fix.
     std::fs::write(&gears, g).unwrap();
+    let k_t = |out: &Path| {
+        json(&out.join("stiffness.json"))["shafts"]["shaft1"]["load_cases"][0]
+            ["torsional_n_m_per_rad"]
+            .as_f64()
+            .unwrap()
+    };
+    let k_40 = k_t(&out);
     let components = dir.join("pipelines/components.toml");
     let c = std::fs::read_to_string(&components).unwrap();
     let body = "name = \"body\", role = \"plain\", length_m = 0.200, diameter_m = 0.040";
@@ -295,11 +305,17 @@ fn run_chain_cache_and_sensitivity() {
         1,
         "the test's edit must apply once"
     );
-    std::fs::write(
-        &components,
-        c.replacen(body, &body.replace("0.040", "0.030"), 1),
-    )
-    .unwrap();
+    let c30 = c.replacen(body, &body.replace("0.040", "0.030"), 1);
+    std::fs::write(&components, &c30).unwrap();
+    run(&no_gmsh, &out);
+    let k_30 = k_t(&out);
+    assert!(
+        k_30 < 0.8 * k_40,
+        "k_t {k_40:e} → {k_30:e} for a 30 mm body"
+    );
+    let solid = "\nmodel = \"axisymmetric\"";
+    assert!(c30.contains(solid), "shaft1 chooses its model in the file");
+    std::fs::write(&components, c30.replacen(solid, "\nmodel = \"solid3d\"", 1)).unwrap();
     let err = run_fails(&no_gmsh, &out);
     for needle in [
         components.display().to_string().as_str(),
