@@ -12,7 +12,7 @@
 //! the models differ in kind — the FE has elastic rings and the 2-D (logarithmic) contact
 //! compliance of Hertz's line contact, Palmgren and ISO are empirical 3-D laws (δ ∝ Q^0.9),
 //! so their ratio drifts slowly with load. Measured: `docs/results/bearing_fe.md`. The cylindrical bearings run in
-//! the suite on their committed meshes; the tapered ones need gmsh for theirs (ignored).
+//! the suite on their committed meshes; the tapered ones where gmsh is on PATH, for theirs.
 //!
 //! Where the FE and Palmgren differ, which law it is: each FE roller's bore-to-housing approach
 //! against the 2-D line-contact law of the same radii, walls and load per length
@@ -484,9 +484,14 @@ fn cylindrical_fe_bearings_against_palmgren_and_iso16281() {
 }
 
 /// 33208 and 33210: their meshes are made by gmsh on demand (2.7–3.1 MB per phase, not
-/// committed), so this needs gmsh.
+/// committed), so this runs where gmsh is on PATH (CI installs it, `.ci/run`) and says so
+/// where it is not.
 #[test]
-#[ignore = "needs gmsh (tapered meshes are made on demand, not committed); ~25 s with the meshes made; cargo test --release -p gearfe-components --test bearing_fe -- --ignored"]
 fn tapered_fe_bearings_against_palmgren_and_iso16281() {
+    let gmsh = std::process::Command::new("gmsh").arg("--version").output();
+    if !gmsh.is_ok_and(|o| o.status.success()) {
+        eprintln!("gmsh is not on PATH: the tapered bearings' FE check is not run (apt-get install gmsh)");
+        return;
+    }
     check(BearingKind::Tapered);
 }
