@@ -490,7 +490,9 @@ fn cylindrical_fe_bearings_against_palmgren_and_iso16281() {
 fn tapered_fe_bearings_against_palmgren_and_iso16281() {
     let gmsh = std::process::Command::new("gmsh").arg("--version").output();
     if !gmsh.is_ok_and(|o| o.status.success()) {
-        eprintln!("gmsh is not on PATH: the tapered bearings' FE check is not run (apt-get install gmsh)");
+        eprintln!(
+            "gmsh is not on PATH: the tapered bearings' FE check is not run (apt-get install gmsh)"
+        );
         return;
     }
     check(BearingKind::Tapered);
