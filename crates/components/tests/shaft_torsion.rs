@@ -81,6 +81,22 @@ fn stepped_shaft_twist_matches_sum_of_tl_over_gj() {
     );
     gearfe_quoted::number("shaft_torsion", "stepped_twist_pct", 100.0 * err);
     gearfe_quoted::number("shaft_torsion", "stepped_dl_per_d", dl / 0.03);
+    // The one 3-D shaft comparison in the suite (issue 14): the harmonic model of the same
+    // shaft and end rings agrees with this tet10 model within 0.5 % — the two discretization
+    // errors, +1.2 % and +1.37 % over Σ T L/(G J), of the same sign — and is the softer: the
+    // coarse tet10 mesh converges from the stiff side.
+    let h = s.axisymmetric.as_ref().unwrap().element_size_m;
+    let (axi, _) = gearfe_components::shaft::axisym::twist(s, &c.material, h, true).unwrap();
+    let d = axi / twist - 1.0;
+    eprintln!(
+        "harmonic model: twist {axi:.6e} rad ({:+.3} % of the 3-D)",
+        100.0 * d
+    );
+    assert!(
+        d > 0.0 && d < 0.005,
+        "harmonic vs 3-D twist {:+.3} %",
+        100.0 * d
+    );
 }
 
 /// The rig's shafts, by the model `pipelines/components.toml` chooses (axisymmetric): k_t
