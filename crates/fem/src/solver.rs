@@ -78,9 +78,28 @@ pub enum FactorError {
 impl Factor {
     /// Orders, analyses and factors the system's matrix (lower triangle).
     pub fn new(sys: &System, ordering: Ordering, par: Par) -> Result<Factor, FactorError> {
+        Factor::from_lower_csc(
+            sys.n,
+            &sys.col_ptr,
+            &sys.row_idx,
+            &sys.values,
+            ordering,
+            par,
+        )
+    }
+
+    /// Orders, analyses and factors the `n × n` symmetric matrix given by its lower triangle in
+    /// CSC form (row indices sorted within each column, all ≥ the column).
+    pub fn from_lower_csc(
+        n: usize,
+        col_ptr: &[usize],
+        row_idx: &[usize],
+        a_values: &[f64],
+        ordering: Ordering,
+        par: Par,
+    ) -> Result<Factor, FactorError> {
         let t0 = Instant::now();
-        let a =
-            SymbolicSparseColMatRef::new_checked(sys.n, sys.n, &sys.col_ptr, None, &sys.row_idx);
+        let a = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
         let (symbolic, chosen) = analyse(a, ordering)?;
         let symbolic_s = t0.elapsed().as_secs_f64();
         let t1 = Instant::now();
@@ -92,7 +111,7 @@ impl Factor {
             ))
         })?;
         values.resize(symbolic.len_val(), 0.0);
-        let mat = SparseColMatRef::new(a, &sys.values);
+        let mat = SparseColMatRef::new(a, a_values);
         let req = symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default());
         let mut mem = MemBuffer::try_new(req).map_err(|_| {
             FactorError::Solver("out of memory for the factorization workspace".into())
@@ -128,8 +147,8 @@ impl Factor {
         let (nnz_l, flops) = factor_size(&symbolic);
         Ok(Factor {
             stats: FactorStats {
-                n: sys.n,
-                nnz_a: sys.row_idx.len(),
+                n,
+                nnz_a: row_idx.len(),
                 nnz_l,
                 flops,
                 ordering: chosen,

@@ -178,14 +178,21 @@ pub fn twist(
     } else {
         (face(&shaft.load_seat)?, face(&shaft.react_seat)?)
     };
-    let fem = |e| ComponentsError::fem(what.clone())(e);
-    let sys = HarmonicSystem::new(sec, &material.fem(), 0, &[V]).map_err(fem)?;
-    let q = sys
-        .solve(
-            &[a.twist().load(shaft.torque_n_m, sys.n_full())],
-            &[b.twist()],
-        )
-        .map_err(fem)?;
+    ring_twist(sec, &material.fem(), &a, &b, shaft.torque_n_m)
+        .map_err(|e| ComponentsError::fem(what.clone())(e))
+}
+
+/// Harmonic 0 torsion: the twist θ_z(a) − θ_z(b) (rad) under the torque `t` on ring `a`, ring
+/// `b` held in rotation, and the unknowns of the system.
+fn ring_twist(
+    sec: &Section,
+    material: &gearfe_fem::Material,
+    a: &Ring,
+    b: &Ring,
+    t: f64,
+) -> Result<(f64, usize), gearfe_fem::FemError> {
+    let sys = HarmonicSystem::new(sec, material, 0, &[V])?;
+    let q = sys.solve(&[a.twist().load(t, sys.n_full())], &[b.twist()])?;
     Ok((
         a.twist().apply(&q[0]) - b.twist().apply(&q[0]),
         sys.equations,
@@ -256,14 +263,7 @@ pub fn shaft_axisym(
     let (t, fb) = (shaft.torque_n_m, shaft.bending_force_n);
     // The three systems are independent: each factored and solved on its own thread (their
     // results do not depend on the order).
-    let torsion_case = || -> Result<(f64, usize), gearfe_fem::FemError> {
-        let tors = HarmonicSystem::new(sec, &mat, 0, &[V])?;
-        let q = tors.solve(&[load.2.twist().load(t, tors.n_full())], &[react.2.twist()])?;
-        Ok((
-            load.2.twist().apply(&q[0]) - react.2.twist().apply(&q[0]),
-            tors.equations,
-        ))
-    };
+    let torsion_case = || ring_twist(sec, &mat, &load.2, &react.2, t);
     let axial_case = || -> Result<(Vec<Vec<f64>>, usize), gearfe_fem::FemError> {
         let ax = HarmonicSystem::new(sec, &mat, 0, &[U, W])?;
         let loads: Vec<Vec<f64>> = gears

@@ -15,13 +15,9 @@ use super::{Section, U, V, W};
 use crate::element::RefElement;
 use crate::error::FemError;
 use crate::material::Material;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
-    SymmetricOrdering,
-};
+use crate::solver::{Factor, FactorError, Ordering};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Mat, Side};
+use faer::Mat;
 
 /// A linear functional of the full DOF vector (index `3 node + component`).
 #[derive(Clone, Debug, Default)]
@@ -69,8 +65,7 @@ pub struct HarmonicSystem {
     pub equations: usize,
     /// Rigid-body modes (full vectors).
     rigid: Vec<Vec<f64>>,
-    symbolic: SymbolicCholesky<usize>,
-    values: Vec<f64>,
+    factor: Factor,
 }
 
 impl HarmonicSystem {
@@ -193,41 +188,27 @@ impl HarmonicSystem {
         }
         let k = SparseColMat::<usize, f64>::try_new_from_triplets(eq, eq, &trip)
             .map_err(|e| FemError::Solver(format!("harmonic {n}: assembly: {e:?}")))?;
-        let symbolic = factorize_symbolic_cholesky(
-            k.symbolic(),
-            Side::Lower,
-            SymmetricOrdering::Amd,
-            CholeskySymbolicParams::default(),
+        let k = k.as_ref();
+        let factor = Factor::from_lower_csc(
+            eq,
+            k.symbolic().col_ptr(),
+            k.symbolic().row_idx(),
+            k.val(),
+            Ordering::Amd,
+            crate::parallelism(),
         )
-        .map_err(|e| FemError::Solver(format!("harmonic {n}: symbolic Cholesky: {e:?}")))?;
-        let mut values = vec![0.0; symbolic.len_val()];
-        let par = crate::parallelism();
-        let mut mem = MemBuffer::try_new(
-            symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()),
-        )
-        .map_err(|_| FemError::Solver("out of memory for the factorization".into()))?;
-        symbolic
-            .factorize_numeric_llt::<f64>(
-                &mut values,
-                k.as_ref(),
-                Side::Lower,
-                Default::default(),
-                par,
-                MemStack::new(&mut mem),
-                Default::default(),
-            )
-            .map_err(|e| {
-                FemError::Solver(format!(
-                    "harmonic {n}: the stiffness is not positive definite ({e:?}): a mechanism beyond the rigid-body modes"
-                ))
-            })?;
+        .map_err(|e| match e {
+            FactorError::NotPositiveDefinite { .. } => FemError::Solver(format!(
+                "harmonic {n}: the stiffness is not positive definite: a mechanism beyond the rigid-body modes"
+            )),
+            FactorError::Solver(m) => FemError::Solver(format!("harmonic {n}: {m}")),
+        })?;
         Ok(HarmonicSystem {
             n,
             map,
             equations: eq,
             rigid,
-            symbolic,
-            values,
+            factor,
         })
     }
 
@@ -275,10 +256,7 @@ impl HarmonicSystem {
                 x[(i, nl + j)] = *v;
             }
         }
-        let par = crate::parallelism();
-        let llt = LltRef::new(&self.symbolic, &self.values);
-        let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(nl + m, par));
-        llt.solve_in_place_with_conj(faer::Conj::No, x.as_mut(), par, MemStack::new(&mut mem));
+        self.factor.solve_in_place(&mut x, crate::parallelism());
         let dot = |a: &[f64], col: usize| (0..ne).map(|i| a[i] * x[(i, col)]).sum::<f64>();
         let s = m + k;
         let mut lhs = nalgebra::DMatrix::<f64>::zeros(s, s);
